@@ -10,6 +10,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "renderer/integrator/camera.hpp"
+#include "renderer/integrator/neyman_allocation.hpp"
 #include "renderer/sampling/sampler.hpp"
 #include "renderer/sampling/sincos.hpp"
 
@@ -56,6 +57,16 @@ struct EarthLight {
   }
 };
 
+}  // namespace
+
+namespace path_tracer_detail {
+
+struct Hit {
+  double t;
+  unsigned part, prim;
+  float u, v;  // barycentrics of vertices 1 and 2
+};
+
 struct EpochContext {
   RTCScene scene;
   const PosedScene* posed;
@@ -66,11 +77,21 @@ struct EpochContext {
   int max_depth;
 };
 
-struct Hit {
-  double t;
-  unsigned part, prim;
-  float u, v;  // barycentrics of vertices 1 and 2
+struct Interaction {
+  Vec3 wo;                             // unit, toward the previous vertex
+  Vec3 ng;                             // geometric normal (body frame), facing wo
+  Vec3 p_off;                          // the hit point pushed off the surface along ng
+  ShadingFrame frame;                  // shading frame: interpolated normal, then wrinkles
+  Vec3 wo_l;                           // wo in the shading frame
+  const BxDF* bxdf;
+  bool lobe_sample;                    // the BxDF uses the lobe-choice sample
 };
+
+}  // namespace path_tracer_detail
+
+namespace {
+
+using path_tracer_detail::Hit;
 
 inline RTCRay make_ray(const Vec3& o, const Vec3& d) {
   RTCRay r;
@@ -156,6 +177,160 @@ PathTracer::PathTracer(const Model& model, const MaterialLibrary& library, const
   }
 }
 
+bool PathTracer::interaction(const EpochContext& ctx, const Hit& h, const Vec3& org, const Vec3& dir,
+                             Interaction& it) const {
+  const PartBVH& part = scene_.parts()[h.part];
+  const TriangleInfo& tri = part.triangles[h.prim];
+  const Eigen::Matrix3d& rot = ctx.posed->rotation(static_cast<int>(h.part));
+  const Vec3 ng = rot * tri.normal_part.cast<double>();
+  const Vec3 wo = -dir;
+  if (ng.dot(wo) <= 0.0) return false;  // back face: one-sided surfaces absorb from behind
+  const Vec3 p = org + h.t * dir;
+  const MaterialInstance& mat = materials_[tri.material];
+  // Shading normal: interpolated vertex normals if the mesh has them, then wrinkles.
+  Vec3 n_part = tri.normal_part.cast<double>();
+  bool flat = true;
+  if (!part.normals.empty()) {
+    const auto& ix = part.indices[h.prim];
+    const Eigen::Vector3f ni =
+        (1.0f - h.u - h.v) * part.normals[ix[0]] + h.u * part.normals[ix[1]] + h.v * part.normals[ix[2]];
+    const Vec3 cand = ni.cast<double>().normalized();
+    if ((rot * cand).dot(wo) > 0.0) n_part = cand, flat = false;
+  }
+  Vec3 n_shade = rot * n_part;
+  if (mat.roughness) {
+    const ShadingFrame fp = flat ? facet_frames_[h.part][h.prim]
+                                 : ShadingFrame::from_normal_tangent(n_part, Vec3::UnitX());
+    const Vec3 p_part = rot.transpose() * (p - ctx.posed->body_from_part(static_cast<int>(h.part)).translation());
+    const Vec3 ns = rot * mat.roughness->perturb(fp, p_part);
+    if (ns.dot(wo) > 0.0) n_shade = ns;
+  }
+  it.wo = wo;
+  it.ng = ng;
+  it.p_off = p + ng * ctx.eps;
+  it.frame = ShadingFrame::from_normal_tangent(n_shade, rot.col(0));
+  it.wo_l = it.frame.to_local(wo);
+  it.bxdf = mat.bxdf.get();
+  it.lobe_sample = mat.lobe_sample;
+  return true;
+}
+
+Spectrum PathTracer::sample_ld_sun(const EpochContext& ctx, const Interaction& it, const Spectrum& beta,
+                                   const Sample2& u, std::uint64_t& rays) const {
+  const Vec3 wi = ctx.sun.sample(u.x, u.y);
+  const Vec3 wi_l = it.frame.to_local(wi);
+  if (!(it.ng.dot(wi) > 0.0 && wi_l.z() > 0.0)) return Spectrum();
+  double pdf_b = 0.0;
+  const Spectrum f = it.bxdf->f_pdf(it.wo_l, wi_l, pdf_b);
+  if (f.is_black()) return Spectrum();
+  ++rays;
+  if (occluded(ctx.scene, it.p_off, wi)) return Spectrum();
+  const double w = power_heuristic(ctx.sun.pdf, pdf_b);
+  return beta * f * static_cast<float>(wi_l.z() * ctx.sun_radiance * w / ctx.sun.pdf);
+}
+
+Spectrum PathTracer::sample_ld_earth(const EpochContext& ctx, const Interaction& it, const Spectrum& beta,
+                                     const Sample2& u, std::uint64_t& rays) const {
+  const Vec3 wi = ctx.earth->cone.sample(u.x, u.y);
+  const Vec3 wi_l = it.frame.to_local(wi);
+  const double le = ctx.earth->radiance(wi);
+  if (!(le > 0.0 && it.ng.dot(wi) > 0.0 && wi_l.z() > 0.0)) return Spectrum();
+  const Spectrum f = it.bxdf->f(it.wo_l, wi_l);
+  if (f.is_black()) return Spectrum();
+  ++rays;
+  if (occluded(ctx.scene, it.p_off, wi)) return Spectrum();
+  return beta * f * static_cast<float>(wi_l.z() * le / ctx.earth->cone.pdf);
+}
+
+Spectrum PathTracer::li(const EpochContext& ctx, Vec3 org, Vec3 dir, const PixelSampler& ps,
+                        std::uint64_t& rays) const {
+  Spectrum L, beta(1.0f);
+  double prev_pdf = 0.0;
+  Hit h;
+  bool have_hit = intersect(ctx.scene, org, dir, h);
+  ++rays;
+  for (int depth = 0; have_hit; ++depth) {
+    Interaction it;
+    if (!interaction(ctx, h, org, dir, it)) break;
+    const BxDF& bxdf = *it.bxdf;
+    const auto base = static_cast<std::uint32_t>(1 + 3 * depth);
+
+    // Next-event estimation: the Sun's disk, MIS-weighted against BRDF sampling; Earthshine
+    // by next-event estimation only (BRDF-sampled hits on the Earth are not counted).
+    L += sample_ld_sun(ctx, it, beta, ps.get2d(base), rays);
+    if (ctx.earth) L += sample_ld_earth(ctx, it, beta, ps.get2d(base + 1000), rays);
+
+    // BRDF sampling: continues the path and finds the Sun by chance.
+    // ur.x picks the lobe, ur.y plays Russian roulette (after depth 0 only): skip it if unused
+    const Sample2 ub = ps.get2d(base + 1);
+    const Sample2 ur = (depth >= 1 || it.lobe_sample) ? ps.get2d(base + 2) : Sample2{0.0, 0.0};
+    const auto wi_l = bxdf.sample_wi(it.wo_l, ur.x, ub.x, ub.y);
+    if (!wi_l) break;
+    const Vec3 wi = it.frame.from_local(*wi_l);
+    if (it.ng.dot(wi) <= 0.0) break;
+    if (depth + 1 >= ctx.max_depth) {
+      // No more surface interactions; only the direct Sun along this ray still counts.
+      if (ctx.sun.contains(wi)) {
+        double pdf = 0.0;
+        const Spectrum f = bxdf.f_pdf(it.wo_l, *wi_l, pdf);
+        ++rays;
+        if (pdf > 0.0 && !occluded(ctx.scene, it.p_off, wi))
+          L += beta * f * static_cast<float>(wi_l->z() / pdf * ctx.sun_radiance * power_heuristic(pdf, ctx.sun.pdf));
+      }
+      break;
+    }
+    const Spectrum f = bxdf.f_pdf(it.wo_l, *wi_l, prev_pdf);
+    if (!(prev_pdf > 0.0)) break;
+    beta *= f * static_cast<float>(wi_l->z() / prev_pdf);
+    org = it.p_off;
+    dir = wi;
+    ++rays;
+    have_hit = intersect(ctx.scene, org, dir, h);
+    if (!have_hit) {
+      if (ctx.sun.contains(dir))
+        L += beta * static_cast<float>(ctx.sun_radiance * power_heuristic(prev_pdf, ctx.sun.pdf));
+      break;
+    }
+    if (depth >= 1) {  // Russian roulette from the third vertex on
+      const float q = std::min(0.95f, beta.max_value());
+      if (ur.y >= q) break;
+      beta *= 1.0f / q;
+    }
+  }
+  return L;
+}
+
+void PathTracer::render_pass(const EpochContext& ctx, const OrthoCamera& cam, std::uint64_t epoch_index, int pass,
+                             ReplicateFilm& film, std::vector<std::uint64_t>& tile_rays) const {
+  const int W = film.width(), H = film.height(), nb = film.bands();
+  const int ntx = (W + kTile - 1) / kTile;
+  film.clear();
+  tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(tile_rays.size()), 1),
+                    [&](const tbb::blocked_range<int>& r) {
+    for (int t = r.begin(); t != r.end(); ++t) {
+      const int tx = t % ntx, ty = t / ntx;
+      std::uint64_t rays = 0;
+      for (int y = ty * kTile; y < std::min(H, (ty + 1) * kTile); ++y)
+        for (int x = tx * kTile; x < std::min(W, (tx + 1) * kTile); ++x) {
+          const int pix = y * W + x;
+          const std::uint64_t key = PixelSampler::pixel_key(settings_.seed, epoch_index, static_cast<std::uint64_t>(pix));
+          const std::uint64_t rep_key[2] = {hash_combine(key, 2 * static_cast<std::uint64_t>(pass)),
+                                            hash_combine(key, 2 * static_cast<std::uint64_t>(pass) + 1)};
+          double* acc = film.pixel_sums(pix);
+          const auto n = static_cast<int>(film.samples(pix));
+          for (int si = 0; si < n; ++si) {
+            const int rep = si & 1;
+            const PixelSampler ps(rep_key[rep], static_cast<std::uint32_t>(si >> 1));
+            const Sample2 pos = ps.get2d(0);
+            const Spectrum L = li(ctx, cam.origin(x + pos.x, y + pos.y), -cam.w, ps, rays);
+            for (int b = 0; b < nb; ++b) acc[2 * b + rep] += L[b];
+          }
+        }
+      tile_rays[static_cast<size_t>(t)] += rays;
+    }
+  });
+}
+
 RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, std::uint64_t epoch_index,
                                 FrameImages* images) const {
   const auto t_start = std::chrono::steady_clock::now();
@@ -188,254 +363,39 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, std:
     ctx.earth = el;
   }
 
-  const int nb = n_bands_;
-  const int W = cam.width, H = cam.height, npix = W * H;
-  std::vector<double> sum(static_cast<size_t>(npix) * nb * 2, 0.0);  // [pixel][band][replicate]
-  const int ntx = (W + kTile - 1) / kTile, nty = (H + kTile - 1) / kTile, ntiles = ntx * nty;
+  const int W = cam.width, H = cam.height;
+  ReplicateFilm film(W, H, n_bands_, static_cast<std::uint32_t>(settings_.spp));
+  const int ntiles = ((W + kTile - 1) / kTile) * ((H + kTile - 1) / kTile);
   std::vector<std::uint64_t> tile_rays(static_cast<size_t>(ntiles), 0);
-  const auto& parts = scene_.parts();
-
-  // One camera path; returns radiance per band toward the observer (per unit solar irradiance).
-  auto trace = [&](Vec3 org, Vec3 dir, const PixelSampler& ps, std::uint64_t& rays) {
-    Spectrum L, beta(1.0f);
-    double prev_pdf = 0.0;
-    Hit h;
-    bool have_hit = intersect(ctx.scene, org, dir, h);
-    ++rays;
-    for (int depth = 0; have_hit; ++depth) {
-      const PartBVH& part = parts[h.part];
-      const TriangleInfo& tri = part.triangles[h.prim];
-      const Eigen::Matrix3d& rot = posed.rotation(static_cast<int>(h.part));
-      const Vec3 ng = rot * tri.normal_part.cast<double>();
-      const Vec3 wo = -dir;
-      if (ng.dot(wo) <= 0.0) break;  // back face: one-sided surfaces absorb from behind
-      const Vec3 p = org + h.t * dir;
-      const MaterialInstance& mat = materials_[tri.material];
-      // Shading normal: interpolated vertex normals if the mesh has them, then wrinkles.
-      Vec3 n_part = tri.normal_part.cast<double>();
-      bool flat = true;
-      if (!part.normals.empty()) {
-        const auto& ix = part.indices[h.prim];
-        const Eigen::Vector3f ni =
-            (1.0f - h.u - h.v) * part.normals[ix[0]] + h.u * part.normals[ix[1]] + h.v * part.normals[ix[2]];
-        const Vec3 cand = ni.cast<double>().normalized();
-        if ((rot * cand).dot(wo) > 0.0) n_part = cand, flat = false;
-      }
-      Vec3 n_shade = rot * n_part;
-      if (mat.roughness) {
-        const ShadingFrame fp = flat ? facet_frames_[h.part][h.prim]
-                                     : ShadingFrame::from_normal_tangent(n_part, Vec3::UnitX());
-        const Vec3 p_part = rot.transpose() * (p - posed.body_from_part(static_cast<int>(h.part)).translation());
-        const Vec3 ns = rot * mat.roughness->perturb(fp, p_part);
-        if (ns.dot(wo) > 0.0) n_shade = ns;
-      }
-      const ShadingFrame frame = ShadingFrame::from_normal_tangent(n_shade, rot.col(0));
-      const Vec3 wo_l = frame.to_local(wo);
-      const BxDF& bxdf = *mat.bxdf;
-      const Vec3 p_off = p + ng * ctx.eps;
-      const auto base = static_cast<std::uint32_t>(1 + 3 * depth);
-
-      // Next-event estimation: the Sun's disk, MIS-weighted against BRDF sampling.
-      {
-        const Sample2 u = ps.get2d(base);
-        const Vec3 wi = ctx.sun.sample(u.x, u.y);
-        const Vec3 wi_l = frame.to_local(wi);
-        if (ng.dot(wi) > 0.0 && wi_l.z() > 0.0) {
-          double pdf_b = 0.0;
-          const Spectrum f = bxdf.f_pdf(wo_l, wi_l, pdf_b);
-          if (!f.is_black()) {
-            ++rays;
-            if (!occluded(ctx.scene, p_off, wi)) {
-              const double w = power_heuristic(ctx.sun.pdf, pdf_b);
-              L += beta * f * static_cast<float>(wi_l.z() * ctx.sun_radiance * w / ctx.sun.pdf);
-            }
-          }
-        }
-      }
-      // Earthshine: next-event estimation only (BRDF-sampled hits on the Earth are not counted).
-      if (ctx.earth) {
-        const Sample2 u = ps.get2d(base + 1000);
-        const Vec3 wi = ctx.earth->cone.sample(u.x, u.y);
-        const Vec3 wi_l = frame.to_local(wi);
-        const double le = ctx.earth->radiance(wi);
-        if (le > 0.0 && ng.dot(wi) > 0.0 && wi_l.z() > 0.0) {
-          const Spectrum f = bxdf.f(wo_l, wi_l);
-          if (!f.is_black()) {
-            ++rays;
-            if (!occluded(ctx.scene, p_off, wi))
-              L += beta * f * static_cast<float>(wi_l.z() * le / ctx.earth->cone.pdf);
-          }
-        }
-      }
-
-      // BRDF sampling: continues the path and finds the Sun by chance.
-      // ur.x picks the lobe, ur.y plays Russian roulette (after depth 0 only): skip it if unused
-      const Sample2 ub = ps.get2d(base + 1);
-      const Sample2 ur = (depth >= 1 || mat.lobe_sample) ? ps.get2d(base + 2) : Sample2{0.0, 0.0};
-      const auto wi_l = bxdf.sample_wi(wo_l, ur.x, ub.x, ub.y);
-      if (!wi_l) break;
-      const Vec3 wi = frame.from_local(*wi_l);
-      if (ng.dot(wi) <= 0.0) break;
-      if (depth + 1 >= ctx.max_depth) {
-        // No more surface interactions; only the direct Sun along this ray still counts.
-        if (ctx.sun.contains(wi)) {
-          double pdf = 0.0;
-          const Spectrum f = bxdf.f_pdf(wo_l, *wi_l, pdf);
-          ++rays;
-          if (pdf > 0.0 && !occluded(ctx.scene, p_off, wi))
-            L += beta * f *
-                 static_cast<float>(wi_l->z() / pdf * ctx.sun_radiance * power_heuristic(pdf, ctx.sun.pdf));
-        }
-        break;
-      }
-      const Spectrum f = bxdf.f_pdf(wo_l, *wi_l, prev_pdf);
-      if (!(prev_pdf > 0.0)) break;
-      beta *= f * static_cast<float>(wi_l->z() / prev_pdf);
-      org = p_off;
-      dir = wi;
-      ++rays;
-      have_hit = intersect(ctx.scene, org, dir, h);
-      if (!have_hit) {
-        if (ctx.sun.contains(dir))
-          L += beta * static_cast<float>(ctx.sun_radiance * power_heuristic(prev_pdf, ctx.sun.pdf));
-        break;
-      }
-      if (depth >= 1) {  // Russian roulette from the third vertex on
-        const float q = std::min(0.95f, beta.max_value());
-        if (ur.y >= q) break;
-        beta *= 1.0f / q;
-      }
-    }
-    return L;
-  };
-
-  // Samples of a pixel alternate between two independently scrambled Sobol' sequences
-  // (replicates r = 0, 1). The two replicate means of a pixel are i.i.d., so (m0 − m1)²/4 is
-  // an unbiased estimate of the variance of their average that keeps the QMC gain, unlike
-  // the sample variance, which treats stratified samples as independent (measured: ~5× too
-  // large on a mirror sphere).
-  //
-  // Adaptive mode renders two stages. The pilot takes `spp` samples in every pixel; the final
-  // stage spreads a budget sized to reach the target over the pixels in proportion to their
-  // per-sample σ in the pilot (Neyman allocation, σ taken as the 3×3 neighbourhood maximum),
-  // within [2, max_spp]. The stages have independent scrambles and only the final stage makes
-  // the estimate, which is therefore unbiased: neither its allocation nor the decision to stop
-  // depends on its own samples. (Stopping when a stage's own σ looks small prefers stages that
-  // missed rare glints; measured −1.4% on GOES 8.) The reported σ may then exceed the target
-  // when the pilot missed a glint altogether.
-  std::vector<std::uint32_t> n_pix(static_cast<size_t>(npix), static_cast<std::uint32_t>(settings_.spp));
-  auto render_stage = [&](int stage) {
-    std::fill(sum.begin(), sum.end(), 0.0);
-    tbb::parallel_for(tbb::blocked_range<int>(0, ntiles, 1), [&](const tbb::blocked_range<int>& r) {
-      for (int t = r.begin(); t != r.end(); ++t) {
-        const int tx = t % ntx, ty = t / ntx;
-        std::uint64_t rays = 0;
-        for (int y = ty * kTile; y < std::min(H, (ty + 1) * kTile); ++y)
-          for (int x = tx * kTile; x < std::min(W, (tx + 1) * kTile); ++x) {
-            const int pix = y * W + x;
-            const std::uint64_t key = PixelSampler::pixel_key(settings_.seed, epoch_index, static_cast<std::uint64_t>(pix));
-            const std::uint64_t rep_key[2] = {hash_combine(key, 2 * static_cast<std::uint64_t>(stage)),
-                                              hash_combine(key, 2 * static_cast<std::uint64_t>(stage) + 1)};
-            double* acc = &sum[static_cast<size_t>(pix) * nb * 2];
-            const auto n = static_cast<int>(n_pix[static_cast<size_t>(pix)]);
-            for (int si = 0; si < n; ++si) {
-              const int rep = si & 1;
-              const PixelSampler ps(rep_key[rep], static_cast<std::uint32_t>(si >> 1));
-              const Sample2 pos = ps.get2d(0);
-              const Spectrum L = trace(cam.origin(x + pos.x, y + pos.y), -cam.w, ps, rays);
-              for (int b = 0; b < nb; ++b) acc[2 * b + rep] += L[b];
-            }
-          }
-        tile_rays[static_cast<size_t>(t)] += rays;
-      }
-    });
-  };
-
-  RenderResult result;
-  result.bands.resize(static_cast<size_t>(nb));
   const double a_pix = cam.pixel_m * cam.pixel_m;
-  // Pixel mean and variance-of-mean of band b from the two replicate sums (n/2 samples each).
-  auto pixel_stats = [&](int p, int b, double& mean, double& var) {
-    const double half = 0.5 * n_pix[static_cast<size_t>(p)];
-    const double m0 = sum[(static_cast<size_t>(p) * nb + b) * 2] / half;
-    const double m1 = sum[(static_cast<size_t>(p) * nb + b) * 2 + 1] / half;
-    mean = 0.5 * (m0 + m1);
-    var = 0.25 * (m0 - m1) * (m0 - m1);
-  };
-  std::uint64_t stage_paths = 0;
-  auto estimate = [&]() {  // sequential, fixed order: bit-identical for any thread count
-    stage_paths = 0;
-    for (auto n : n_pix) stage_paths += n;
-    for (int b = 0; b < nb; ++b) {
-      double total = 0.0, var = 0.0;
-      for (int p = 0; p < npix; ++p) {
-        double m, v;
-        pixel_stats(p, b, m, v);
-        total += m;
-        var += v;
-      }
-      result.bands[static_cast<size_t>(b)] = {a_pix * total, a_pix * std::sqrt(var), stage_paths};
-    }
-  };
-  constexpr int kMaxStages = 2;
-  const auto max_n = static_cast<std::uint32_t>(settings_.max_spp - (settings_.max_spp & 1));
-  for (int stage = 0;; ++stage) {
-    render_stage(stage);
-    estimate();
-    if (settings_.target_rel_noise <= 0.0 || stage + 1 >= kMaxStages) break;
-    // per-sample relative σ of each pixel (worst band), then its 3×3 maximum
-    std::vector<double> w(static_cast<size_t>(npix), 0.0), ws(static_cast<size_t>(npix), 0.0);
-    for (int p = 0; p < npix; ++p)
-      for (int b = 0; b < nb; ++b) {
-        const double ib = result.bands[static_cast<size_t>(b)].intensity_m2;
-        if (!(ib > 0.0)) continue;
-        double m, v;
-        pixel_stats(p, b, m, v);
-        w[static_cast<size_t>(p)] = std::max(w[static_cast<size_t>(p)], std::sqrt(v * n_pix[static_cast<size_t>(p)]) / ib);
-      }
-    double wsum = 0.0;
-    for (int y = 0; y < H; ++y)
-      for (int x = 0; x < W; ++x) {
-        double m = 0.0;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int xx = x + dx, yy = y + dy;
-            if (xx >= 0 && xx < W && yy >= 0 && yy < H) m = std::max(m, w[static_cast<size_t>(yy * W + xx)]);
-          }
-        ws[static_cast<size_t>(y * W + x)] = m;
-        wsum += m;
-      }
-    if (!(wsum > 0.0)) break;
-    // σ_rel² = a² Σ w²/n with n ∝ w gives a² (Σw)²/N; 30% margin for the σ estimate's noise
-    const double budget = 1.3 * std::pow(a_pix * wsum / settings_.target_rel_noise, 2);
-    for (int p = 0; p < npix; ++p) {
-      double n = std::ceil(budget * ws[static_cast<size_t>(p)] / wsum);
-      n = std::min<double>(max_n, std::max(2.0, n + std::fmod(n, 2.0)));
-      n_pix[static_cast<size_t>(p)] = static_cast<std::uint32_t>(n);
-    }
+
+  // Adaptive mode renders two passes. The pilot takes `spp` samples in every pixel; the final
+  // pass spreads a budget sized to reach the target over the pixels (neyman_allocation). The
+  // passes have independent scrambles and only the final pass makes the estimate, which is
+  // therefore unbiased: neither its allocation nor the decision to stop depends on its own
+  // samples. (Stopping when a pass's own σ looks small prefers passes that missed rare
+  // glints; measured −1.4% on GOES 8.) The reported σ may then exceed the target when the
+  // pilot missed a glint altogether.
+  RenderResult result;
+  constexpr int kMaxPasses = 2;
+  for (int pass = 0;; ++pass) {
+    render_pass(ctx, cam, epoch_index, pass, film, tile_rays);
+    result.bands = film.estimate(a_pix);
+    if (settings_.target_rel_noise <= 0.0 || pass + 1 >= kMaxPasses) break;
+    auto n_pix = neyman_allocation(film, result.bands, a_pix, settings_.target_rel_noise,
+                                   static_cast<std::uint32_t>(settings_.max_spp));
+    if (!n_pix) break;
+    film.set_samples(std::move(*n_pix));
   }
 
-  result.spp = static_cast<int>((stage_paths + static_cast<std::uint64_t>(npix) - 1) / static_cast<std::uint64_t>(npix));
+  const std::uint64_t paths = film.total_samples();
+  const auto npix = static_cast<std::uint64_t>(film.pixels());
+  result.spp = static_cast<int>((paths + npix - 1) / npix);
   result.width = W;
   result.height = H;
   result.frame_area_m2 = cam.frame_area_m2();
   for (auto r : tile_rays) result.rays += r;
-  if (images) {
-    images->width = W;
-    images->height = H;
-    images->pixel_size_m = cam.pixel_m;
-    images->bands = settings_.bands;
-    images->radiance.assign(static_cast<size_t>(nb), std::vector<float>(static_cast<size_t>(npix)));
-    images->variance.assign(static_cast<size_t>(nb), std::vector<float>(static_cast<size_t>(npix)));
-    images->samples = n_pix;
-    for (int b = 0; b < nb; ++b)
-      for (int p = 0; p < npix; ++p) {
-        double m, v;
-        pixel_stats(p, b, m, v);
-        images->radiance[static_cast<size_t>(b)][static_cast<size_t>(p)] = static_cast<float>(m);
-        images->variance[static_cast<size_t>(b)][static_cast<size_t>(p)] = static_cast<float>(v);
-      }
-  }
+  if (images) film.export_images(cam.pixel_m, settings_.bands, *images);
   result.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return result;
 }
