@@ -156,7 +156,7 @@ PathTracer::PathTracer(const Model& model, const MaterialLibrary& library, const
   }
 }
 
-RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, std::uint64_t epoch_index,
+RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, SampleKey sample_key,
                                 FrameImages* images) const {
   const auto t_start = std::chrono::steady_clock::now();
   auto unit = [](const Vec3& v, const char* where) {
@@ -333,7 +333,7 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, std:
         for (int y = ty * kTile; y < std::min(H, (ty + 1) * kTile); ++y)
           for (int x = tx * kTile; x < std::min(W, (tx + 1) * kTile); ++x) {
             const int pix = y * W + x;
-            const std::uint64_t key = PixelSampler::pixel_key(settings_.seed, epoch_index, static_cast<std::uint64_t>(pix));
+            const std::uint64_t key = PixelSampler::pixel_key(settings_.seed, sample_key, static_cast<std::uint64_t>(pix));
             const std::uint64_t rep_key[2] = {hash_combine(key, 2 * static_cast<std::uint64_t>(stage)),
                                               hash_combine(key, 2 * static_cast<std::uint64_t>(stage) + 1)};
             double* acc = &sum[static_cast<size_t>(pix) * nb * 2];

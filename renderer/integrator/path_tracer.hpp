@@ -27,7 +27,7 @@ constexpr double kSunAngularRadiusRad = 0.2666 * 3.14159265358979323846 / 180.0;
 class PathTracer final : public RenderEngine {
  public:
   PathTracer(const Model& model, const MaterialLibrary& materials, const RenderSettings& settings);
-  RenderResult render(const Pose& pose, const ViewGeometry& view, std::uint64_t epoch_index,
+  RenderResult render(const Pose& pose, const ViewGeometry& view, SampleKey key,
                       FrameImages* images) const override;
   const RenderSettings& settings() const override { return settings_; }
   const SceneModel& scene() const { return scene_; }

@@ -14,6 +14,7 @@
 #include "renderer/film/frame_images.hpp"
 #include "renderer/material/material.hpp"
 #include "renderer/model/model.hpp"
+#include "renderer/sampling/sample_key.hpp"
 
 namespace glint::render {
 
@@ -61,9 +62,9 @@ class RenderEngine {
  public:
   virtual ~RenderEngine() = default;
   /// Renders one epoch. Const and thread-safe: the pipeline calls it concurrently for different
-  /// epochs. The result is a pure function of (model, settings, pose, view, epoch_index) —
+  /// epochs and curves. The result is a pure function of (model, settings, pose, view, key) —
   /// bit-identical for any thread count. `images` may be null.
-  virtual RenderResult render(const Pose& pose, const ViewGeometry& view, std::uint64_t epoch_index,
+  virtual RenderResult render(const Pose& pose, const ViewGeometry& view, SampleKey key,
                               FrameImages* images) const = 0;
   virtual const RenderSettings& settings() const = 0;
 };

@@ -1,9 +1,10 @@
 #pragma once
 // Per-pixel sample stream: 2D points of one pixel's sample `index`, one Owen-scrambled Sobol'
-// pair per dimension pair. A pure function of (seed, epoch, pixel, sample index, dimension).
+// pair per dimension pair. A pure function of (seed, curve, epoch, pixel, sample index, dimension).
 #include <cstdint>
 
 #include "renderer/sampling/hash.hpp"
+#include "renderer/sampling/sample_key.hpp"
 #include "renderer/sampling/sobol.hpp"
 
 namespace glint::render {
@@ -14,9 +15,12 @@ struct Sample2 {
 
 class PixelSampler {
  public:
-  /// Key of one pixel of one epoch; sample() then needs only the sample index and dimension.
-  static std::uint64_t pixel_key(std::uint64_t seed, std::uint64_t epoch_index, std::uint64_t pixel) {
-    return hash_combine(hash_combine(mix64(seed), epoch_index), pixel);
+  /// Key of one pixel of one epoch of one curve; sample() then needs only the sample index
+  /// and dimension. Curve 0 hashes exactly as before curves existed (same bits for one curve).
+  static std::uint64_t pixel_key(std::uint64_t seed, SampleKey key, std::uint64_t pixel) {
+    std::uint64_t s = mix64(seed);
+    if (key.curve != 0) s = hash_combine(s, key.curve);
+    return hash_combine(hash_combine(s, key.epoch), pixel);
   }
 
   PixelSampler(std::uint64_t pixel_key, std::uint32_t sample_index)
