@@ -300,7 +300,7 @@ Spectrum PathTracer::li(const EpochContext& ctx, Vec3 org, Vec3 dir, const Pixel
   return L;
 }
 
-void PathTracer::render_pass(const EpochContext& ctx, const OrthoCamera& cam, std::uint64_t epoch_index, int pass,
+void PathTracer::render_pass(const EpochContext& ctx, const OrthoCamera& cam, SampleKey sample_key, int pass,
                              ReplicateFilm& film, std::vector<std::uint64_t>& tile_rays) const {
   const int W = film.width(), H = film.height(), nb = film.bands();
   const int ntx = (W + kTile - 1) / kTile;
@@ -313,7 +313,7 @@ void PathTracer::render_pass(const EpochContext& ctx, const OrthoCamera& cam, st
       for (int y = ty * kTile; y < std::min(H, (ty + 1) * kTile); ++y)
         for (int x = tx * kTile; x < std::min(W, (tx + 1) * kTile); ++x) {
           const int pix = y * W + x;
-          const std::uint64_t key = PixelSampler::pixel_key(settings_.seed, epoch_index, static_cast<std::uint64_t>(pix));
+          const std::uint64_t key = PixelSampler::pixel_key(settings_.seed, sample_key, static_cast<std::uint64_t>(pix));
           const std::uint64_t rep_key[2] = {hash_combine(key, 2 * static_cast<std::uint64_t>(pass)),
                                             hash_combine(key, 2 * static_cast<std::uint64_t>(pass) + 1)};
           double* acc = film.pixel_sums(pix);
@@ -331,7 +331,7 @@ void PathTracer::render_pass(const EpochContext& ctx, const OrthoCamera& cam, st
   });
 }
 
-RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, std::uint64_t epoch_index,
+RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, SampleKey sample_key,
                                 FrameImages* images) const {
   const auto t_start = std::chrono::steady_clock::now();
   auto unit = [](const Vec3& v, const char* where) {
@@ -379,7 +379,7 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, std:
   RenderResult result;
   constexpr int kMaxPasses = 2;
   for (int pass = 0;; ++pass) {
-    render_pass(ctx, cam, epoch_index, pass, film, tile_rays);
+    render_pass(ctx, cam, sample_key, pass, film, tile_rays);
     result.bands = film.estimate(a_pix);
     if (settings_.target_rel_noise <= 0.0 || pass + 1 >= kMaxPasses) break;
     auto n_pix = neyman_allocation(film, result.bands, a_pix, settings_.target_rel_noise,

@@ -41,7 +41,7 @@ struct Hit;           // an Embree hit: distance, part, triangle, barycentrics
 class PathTracer final : public RenderEngine {
  public:
   PathTracer(const Model& model, const MaterialLibrary& materials, const RenderSettings& settings);
-  RenderResult render(const Pose& pose, const ViewGeometry& view, std::uint64_t epoch_index,
+  RenderResult render(const Pose& pose, const ViewGeometry& view, SampleKey key,
                       FrameImages* images) const override;
   const RenderSettings& settings() const override { return settings_; }
   const SceneModel& scene() const { return scene_; }
@@ -63,7 +63,7 @@ class PathTracer final : public RenderEngine {
                            std::uint64_t& rays) const;
   /// One pass over the image in tiles, in parallel: n = film.samples(pix) paths per pixel,
   /// scrambled by (seed, epoch, pixel, pass). Adds the rays traced per tile to tile_rays.
-  void render_pass(const EpochContext& ctx, const OrthoCamera& cam, std::uint64_t epoch_index, int pass,
+  void render_pass(const EpochContext& ctx, const OrthoCamera& cam, SampleKey sample_key, int pass,
                    ReplicateFilm& film, std::vector<std::uint64_t>& tile_rays) const;
 
   struct MaterialInstance {
