@@ -7,6 +7,7 @@
 #include "server/cli/global_options.hpp"
 #include "server/pipeline/run_simulation.hpp"
 #include "server/scenario/scenario.hpp"
+#include "server/scenario/scenario_variant.hpp"
 
 namespace glint::cli {
 namespace {
@@ -28,7 +29,7 @@ Command add_simulate_command(CLI::App& app, const GlobalOptions& global) {
   auto* seed = sub->add_option("--seed", a->seed, "Override the scenario's render seed");
   auto run = [a, seed, &global]() {
     server::Scenario s = server::load_scenario_file(a->scenario);
-    if (seed->count()) s.render.seed = a->seed, s.source["render"]["seed"] = a->seed;
+    if (seed->count()) s = server::derive_scenario(s, {{"render", {{"seed", a->seed}}}});
     server::RunOptions opt;
     opt.out_dir = a->out;
     opt.threads = a->threads;

@@ -36,22 +36,32 @@ std::uint32_t parse_flags(const std::string& text) {
 }
 
 std::vector<std::string> lightcurve_columns(const LightCurveLayout& layout) {
-  std::vector<std::string> c = {"epoch_utc", "t_s"};
-  for (const auto& b : layout.bands) {
-    c.push_back("mag_" + b);
-    c.push_back("mag_" + b + "_sigma");
-    c.push_back("intensity_" + b + "_m2");
+  struct Names {
+    std::vector<std::string> c;
+    void epoch(const ColumnName& n, const LightCurveRow*) { c.push_back(n.str()); }
+    void value(const ColumnName& n, const std::optional<double>&) { c.push_back(n.str()); }
+    void flags(const ColumnName& n, const LightCurveRow*) { c.push_back(n.str()); }
+  } names;
+  visit_columns(layout, nullptr, names);
+  return std::move(names.c);
+}
+
+void check_row(const LightCurveLayout& layout, const LightCurveRow& row) {
+  auto fail = [&](const std::string& what) {
+    throw std::logic_error("light-curve row " + std::to_string(row.index) + ": " + what);
+  };
+  if (row.bands.size() != layout.bands.size()) fail("expected " + std::to_string(layout.bands.size()) + " band samples");
+  if (row.extra.size() != layout.extra_columns.size())
+    fail("expected " + std::to_string(layout.extra_columns.size()) + " extra values");
+  if (row.flags & ~kAllFlags) fail("unknown flag bits");
+  const bool unobservable = (row.flags & kUnobservableFlags) != 0;
+  for (std::size_t b = 0; b < row.bands.size(); ++b) {
+    const auto& s = row.bands[b];
+    if (unobservable && s.mag)
+      fail("magnitude in band " + layout.bands[b] + " on an epoch flagged " + format_flags(row.flags & kUnobservableFlags));
+    if (!unobservable && !s.mag && !(row.flags & kFlagNoSignal))
+      fail("no magnitude in band " + layout.bands[b] + " and no reason flag");
   }
-  for (const char* n : {"phase_angle_deg", "range_m", "az_deg", "el_deg", "airmass", "sunlit_fraction",
-                        "sun_dir_body_x", "sun_dir_body_y", "sun_dir_body_z", "obs_dir_body_x", "obs_dir_body_y",
-                        "obs_dir_body_z", "q_w", "q_x", "q_y", "q_z", "flags"})
-    c.emplace_back(n);
-  // Added columns (after the contract prefix, so positional readers of the contract keep working).
-  for (const auto& b : layout.bands) c.push_back("intensity_" + b + "_sigma_m2");
-  for (const auto& b : layout.bands) c.push_back("extinction_" + b + "_mag");
-  for (const char* n : {"omega_body_x_rad_s", "omega_body_y_rad_s", "omega_body_z_rad_s"}) c.emplace_back(n);
-  for (const auto& e : layout.extra_columns) c.push_back(e);
-  return c;
 }
 
 }  // namespace glint::server

@@ -1,5 +1,8 @@
 #include "server/output/lightcurve_writer.hpp"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,9 +19,15 @@ namespace fs = std::filesystem;
 namespace {
 constexpr const char* kFormat = "glint-lightcurve/1";
 
-void open_part(std::ofstream& f, const std::string& path) {
-  f.open(path + ".part", std::ios::binary | std::ios::trunc);
-  if (!f) throw InputError("cannot_write", "--out", "cannot create " + path + ".part");
+// A temporary name no other writer (thread or process) uses: <final>.<pid>-<n>.part.
+std::string part_name(const std::string& path) {
+  static std::atomic<std::uint64_t> counter{0};
+  return path + "." + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".part";
+}
+
+void open_part(std::ofstream& f, const std::string& part) {
+  f.open(part, std::ios::binary | std::ios::trunc);
+  if (!f) throw InputError("cannot_write", part, "cannot create this file");
 }
 
 void json_string(std::string& out, const std::string& s) { out += nlohmann::json(s).dump(); }
@@ -26,6 +35,55 @@ void json_string(std::string& out, const std::string& s) { out += nlohmann::json
 std::string row_error(const LightCurveRow& row, const std::string& what) {
   return "light-curve row " + std::to_string(row.index) + ": " + what;
 }
+
+// CSV line: the columns of visit_columns, comma-separated.
+struct CsvLine {
+  std::string& s;
+  int epoch_decimals;
+  void epoch(const ColumnName&, const LightCurveRow* r) { s += format_iso8601_utc(r->epoch, epoch_decimals); }
+  void value(const ColumnName&, const std::optional<double>& v) {
+    s += ',';
+    append_cell(s, v);
+  }
+  void flags(const ColumnName&, const LightCurveRow* r) {
+    s += ',';
+    s += format_flags(r->flags);
+  }
+};
+
+// JSON object: the same columns, keyed by the precomputed column names.
+struct JsonObject {
+  std::string& s;
+  int epoch_decimals;
+  const std::vector<std::string>& columns;
+  std::size_t c = 0;
+  void key() {
+    s += c ? ",\"" : "{\"";
+    s += columns[c++];
+    s += "\":";
+  }
+  void epoch(const ColumnName&, const LightCurveRow* r) {
+    key();
+    json_string(s, format_iso8601_utc(r->epoch, epoch_decimals));
+  }
+  void value(const ColumnName&, const std::optional<double>& v) {
+    key();
+    append_json_number(s, v);
+  }
+  void flags(const ColumnName&, const LightCurveRow* r) {
+    key();
+    s += '[';
+    const auto& names = flag_names();
+    bool first = true;
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (r->flags & (1u << i)) {
+        s += first ? "\"" : ",\"";
+        s += names[i] + "\"";
+        first = false;
+      }
+    s += ']';
+  }
+};
 }  // namespace
 
 LightCurveWriter::LightCurveWriter(LightCurveLayout layout, LightCurveWriterOptions options)
@@ -33,17 +91,19 @@ LightCurveWriter::LightCurveWriter(LightCurveLayout layout, LightCurveWriterOpti
       columns_(lightcurve_columns(layout_)) {
   std::error_code ec;
   fs::create_directories(dir_, ec);
-  if (ec || !fs::is_directory(dir_)) throw InputError("cannot_write", "--out", "cannot create folder " + dir_);
+  if (ec || !fs::is_directory(dir_)) throw InputError("cannot_write", dir_, "cannot create the output folder");
   if (opt_.epoch_decimals < 0 || opt_.epoch_decimals > 9)
     throw std::logic_error("LightCurveWriter: epoch_decimals must be 0-9");
   if (opt_.write_csv) {
-    open_part(csv_, csv_path());
+    csv_part_ = part_name(csv_path());
+    open_part(csv_, csv_part_);
     std::string header;
     for (std::size_t i = 0; i < columns_.size(); ++i) header += (i ? "," : "") + columns_[i];
     csv_ << header << '\n';
   }
   if (opt_.write_json) {
-    open_part(json_, json_path());
+    json_part_ = part_name(json_path());
+    open_part(json_, json_part_);
     std::string head = "{\"format\":\"" + std::string(kFormat) + "\",\n\"columns\":";
     head += nlohmann::json(columns_).dump();
     head += ",\n\"bands\":" + nlohmann::json(layout_.bands).dump() + ",\n\"rows\":[";
@@ -56,36 +116,14 @@ LightCurveWriter::LightCurveWriter(LightCurveLayout layout, LightCurveWriterOpti
 LightCurveWriter::~LightCurveWriter() {
   if (finished_) return;
   std::error_code ec;
-  if (csv_.is_open()) {
-    csv_.close();
-    fs::remove(csv_path() + ".part", ec);
-  }
-  if (json_.is_open()) {
-    json_.close();
-    fs::remove(json_path() + ".part", ec);
-  }
-}
-
-void LightCurveWriter::validate(const LightCurveRow& row) const {
-  if (row.bands.size() != layout_.bands.size())
-    throw std::logic_error(row_error(row, "expected " + std::to_string(layout_.bands.size()) + " band samples"));
-  if (row.extra.size() != layout_.extra_columns.size())
-    throw std::logic_error(row_error(row, "expected " + std::to_string(layout_.extra_columns.size()) +
-                                              " extra values"));
-  if (row.flags & ~kAllFlags) throw std::logic_error(row_error(row, "unknown flag bits"));
-  const bool unobservable = (row.flags & kUnobservableFlags) != 0;
-  for (std::size_t b = 0; b < row.bands.size(); ++b) {
-    const auto& s = row.bands[b];
-    if (unobservable && s.mag)
-      throw std::logic_error(row_error(row, "magnitude in band " + layout_.bands[b] + " on an epoch flagged " +
-                                                format_flags(row.flags & kUnobservableFlags)));
-    if (!unobservable && !s.mag)
-      throw std::logic_error(row_error(row, "no magnitude in band " + layout_.bands[b] + " and no reason flag"));
-  }
+  if (csv_.is_open()) csv_.close();
+  if (json_.is_open()) json_.close();
+  if (!csv_part_.empty()) fs::remove(csv_part_, ec);
+  if (!json_part_.empty()) fs::remove(json_part_, ec);
 }
 
 void LightCurveWriter::push(LightCurveRow row) {
-  validate(row);
+  check_row(layout_, row);
   std::lock_guard<std::mutex> lk(mu_);
   if (aborted_) return;
   if (finished_) throw std::logic_error("LightCurveWriter: push after finish");
@@ -112,10 +150,17 @@ void LightCurveWriter::wait_for_slot(std::uint64_t index) {
   advanced_.wait(lk, [&] { return finished_ || aborted_ || index < next_ + opt_.reorder_capacity; });
 }
 
-void LightCurveWriter::abort() {
+void LightCurveWriter::abort() noexcept {
   {
     std::lock_guard<std::mutex> lk(mu_);
+    if (finished_) return;
     aborted_ = true;
+    // Nothing that looks finished, and nothing left behind: the temporary files go now.
+    std::error_code ec;
+    if (csv_.is_open()) csv_.close();
+    if (json_.is_open()) json_.close();
+    if (!csv_part_.empty()) fs::remove(csv_part_, ec);
+    if (!json_part_.empty()) fs::remove(json_part_, ec);
   }
   advanced_.notify_all();
 }
@@ -123,33 +168,8 @@ void LightCurveWriter::abort() {
 std::string LightCurveWriter::csv_line(const LightCurveRow& r) const {
   std::string s;
   s.reserve(64 * columns_.size());
-  auto cell = [&s](const std::optional<double>& v) {
-    s += ',';
-    append_cell(s, v);
-  };
-  auto num = [&s](double v) {
-    s += ',';
-    append_number(s, v);
-  };
-  s += format_iso8601_utc(r.epoch, opt_.epoch_decimals);
-  num(r.t_s);
-  for (const auto& b : r.bands) {
-    cell(b.mag);
-    cell(b.mag_sigma);
-    cell(b.intensity_m2);
-  }
-  for (double v : {r.phase_angle_deg, r.range_m, r.az_deg, r.el_deg}) num(v);
-  cell(r.airmass);
-  num(r.sunlit_fraction);
-  for (double v : r.sun_dir_body) num(v);
-  for (double v : r.obs_dir_body) num(v);
-  for (double v : r.q_BN) num(v);
-  s += ',';
-  s += format_flags(r.flags);
-  for (const auto& b : r.bands) cell(b.intensity_sigma_m2);
-  for (const auto& b : r.bands) cell(b.extinction_mag);
-  for (double v : r.omega_body_rad_s) num(v);
-  for (double v : r.extra) num(v);
+  CsvLine v{s, opt_.epoch_decimals};
+  visit_columns(layout_, &r, v);
   s += '\n';
   return s;
 }
@@ -157,45 +177,8 @@ std::string LightCurveWriter::csv_line(const LightCurveRow& r) const {
 std::string LightCurveWriter::json_object(const LightCurveRow& r) const {
   std::string s;
   s.reserve(80 * columns_.size());
-  std::size_t c = 0;
-  auto key = [&]() {
-    s += c ? ",\"" : "{\"";
-    s += columns_[c++];
-    s += "\":";
-  };
-  auto val = [&](const std::optional<double>& v) {
-    key();
-    append_json_number(s, v);
-  };
-  key();
-  json_string(s, format_iso8601_utc(r.epoch, opt_.epoch_decimals));
-  val(r.t_s);
-  for (const auto& b : r.bands) {
-    val(b.mag);
-    val(b.mag_sigma);
-    val(b.intensity_m2);
-  }
-  for (double v : {r.phase_angle_deg, r.range_m, r.az_deg, r.el_deg}) val(v);
-  val(r.airmass);
-  val(r.sunlit_fraction);
-  for (double v : r.sun_dir_body) val(v);
-  for (double v : r.obs_dir_body) val(v);
-  for (double v : r.q_BN) val(v);
-  key();
-  s += '[';
-  const auto& names = flag_names();
-  bool first = true;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (r.flags & (1u << i)) {
-      s += first ? "\"" : ",\"";
-      s += names[i] + "\"";
-      first = false;
-    }
-  s += ']';
-  for (const auto& b : r.bands) val(b.intensity_sigma_m2);
-  for (const auto& b : r.bands) val(b.extinction_mag);
-  for (double v : r.omega_body_rad_s) val(v);
-  for (double v : r.extra) val(v);
+  JsonObject v{s, opt_.epoch_decimals, columns_};
+  visit_columns(layout_, &r, v);
   s += '}';
   return s;
 }
@@ -229,13 +212,13 @@ void LightCurveWriter::finish(const nlohmann::json& metadata) {
     f->close();
     if (!*f) throw ComputeError("io_error", "closing the light curve in " + dir_ + " failed");
   }
-  auto place = [](const std::string& path) {
+  auto place = [](const std::string& part, const std::string& path) {
     std::error_code ec;
-    fs::rename(path + ".part", path, ec);
-    if (ec) throw ComputeError("io_error", "cannot rename " + path + ".part: " + ec.message());
+    fs::rename(part, path, ec);
+    if (ec) throw ComputeError("io_error", "cannot rename " + part + " to " + path + ": " + ec.message());
   };
-  if (opt_.write_csv) place(csv_path());
-  if (opt_.write_json) place(json_path());
+  if (opt_.write_csv) place(csv_part_, csv_path());
+  if (opt_.write_json) place(json_part_, json_path());
   finished_ = true;
 }
 

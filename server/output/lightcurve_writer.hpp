@@ -6,8 +6,9 @@
 // claims epoch indices in ascending order (an atomic counter) and calls wait_for_slot(i)
 // before computing epoch i keeps the buffer below `reorder_capacity` rows; this cannot
 // deadlock, because the worker holding the oldest unwritten index never waits. Files are
-// written as <name>.part and renamed on finish(), so an interrupted run leaves no file that
-// looks complete. Number text: number_format.hpp (byte-identical for identical doubles).
+// written under temporary names and renamed on finish(), so an interrupted run leaves no file that
+// looks complete; the temporary names are unique per writer (<name>.<pid>-<n>.part), so two
+// writers never share one. Number text: number_format.hpp (byte-identical for identical doubles).
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -21,6 +22,7 @@
 #include "renderer/photometry/band.hpp"
 #include "server/output/lightcurve_row.hpp"
 #include "server/output/plot_series.hpp"
+#include "server/pipeline/row_sink.hpp"
 
 namespace glint::server {
 
@@ -34,30 +36,29 @@ struct LightCurveWriterOptions {
   std::size_t reorder_capacity = 1024;   ///< wait_for_slot() bound [rows]
 };
 
-class LightCurveWriter {
+class LightCurveWriter final : public RowSink {
  public:
-  /// Creates out_dir if needed; throws InputError("cannot_write", "--out", ...) if it cannot.
+  /// Creates out_dir if needed; throws InputError("cannot_write", <the folder or file>, ...) if it cannot.
   LightCurveWriter(LightCurveLayout layout, LightCurveWriterOptions options);
   /// Without finish(): closes and removes the .part files.
-  ~LightCurveWriter();
+  ~LightCurveWriter() override;
   LightCurveWriter(const LightCurveWriter&) = delete;
   LightCurveWriter& operator=(const LightCurveWriter&) = delete;
 
-  /// Thread-safe. Throws std::logic_error for a row that breaks the contract (wrong number of
-  /// band samples or extra values, duplicate or already written index, a magnitude on an
-  /// unobservable epoch, a missing magnitude without a reason flag).
-  void push(LightCurveRow row);
+  /// Thread-safe. Throws std::logic_error for a row that breaks the contract (check_row, or a
+  /// duplicate or already written index).
+  void push(LightCurveRow row) override;
   /// Blocks until row `index` is within reorder_capacity of the oldest unwritten row (or the
   /// writer is aborted). Only for workers that claim indices in ascending order (an atomic
   /// counter); never from tbb::parallel_for bodies, whose ranges are not claimed in order.
-  void wait_for_slot(std::uint64_t index);
-  /// Gives up (a worker failed): wakes every wait_for_slot, later pushes are ignored, and
-  /// the destructor removes the .part files. finish() then throws.
-  void abort();
+  void wait_for_slot(std::uint64_t index) override;
+  /// Gives up (a worker failed, or the run was cancelled): removes the temporary files, wakes
+  /// every wait_for_slot, ignores later pushes. finish() then throws.
+  void abort() noexcept override;
 
   /// Writes `metadata` as the "metadata" member of lightcurve.json (see make_run_metadata),
   /// closes the files and renames them into place. Throws std::logic_error if rows are missing.
-  void finish(const nlohmann::json& metadata);
+  void finish(const nlohmann::json& metadata) override;
 
   const LightCurveLayout& layout() const { return layout_; }
   std::uint64_t rows_written() const;
@@ -69,7 +70,6 @@ class LightCurveWriter {
   std::string json_path() const { return dir_ + "/lightcurve.json"; }
 
  private:
-  void validate(const LightCurveRow& row) const;
   void write_row(const LightCurveRow& row);  // caller holds mu_
   std::string csv_line(const LightCurveRow& row) const;
   std::string json_object(const LightCurveRow& row) const;
@@ -79,6 +79,7 @@ class LightCurveWriter {
   std::string dir_;
   std::vector<std::string> columns_;
   std::ofstream csv_, json_;
+  std::string csv_part_, json_part_;  // temporary names until finish()
   mutable std::mutex mu_;
   std::condition_variable advanced_;
   std::map<std::uint64_t, LightCurveRow> pending_;

@@ -20,9 +20,11 @@ struct VisibilityLimits {
 /// std::invalid_argument for nu outside [0, 1] or non-finite angles.
 std::uint32_t visibility_flags(double sunlit_fraction, double el_deg, double sun_el_deg, const VisibilityLimits& limits);
 
-/// The sample of one band. On an epoch already flagged unobservable the magnitude stays empty
-/// (the intensity is still reported if `rendered`); otherwise the magnitude is computed and a
-/// zero irradiance adds kFlagNoSignal to `flags`. `rendered` false: no intensity either.
+/// The sample of one band — the per-band rule. On an epoch flagged unobservable by the geometry
+/// (kUnobservableFlags) every magnitude stays empty (the intensity is still reported if
+/// `rendered`). Otherwise each band stands alone: a band with signal gets its magnitude, a
+/// band whose irradiance is zero gets none and adds kFlagNoSignal to the epoch's `flags`
+/// (one band of zero reflectance does not blank the others). `rendered` false: no intensity either.
 BandSample make_band_sample(const render::Band& band, const render::PhotometryInput& in, bool rendered,
                             std::uint32_t& flags);
 

@@ -1,8 +1,10 @@
 #include "server/pipeline/run_simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <thread>
 
 #include <tbb/task_arena.h>
@@ -10,8 +12,9 @@
 #include "glint/version.hpp"
 #include "renderer/film/image_io.hpp"
 #include "server/output/lightcurve_writer.hpp"
-#include "server/output/ordered_workers.hpp"
 #include "server/output/plot_lightcurve.hpp"
+#include "server/pipeline/executor.hpp"
+#include "server/pipeline/ordered_workers.hpp"
 
 namespace glint::server {
 namespace {
@@ -29,26 +32,20 @@ void write_frames(const Simulation& sim, std::uint64_t index, const std::string&
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+
+int worker_count(int requested) {
+  return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
 }  // namespace
 
-RunReport run_simulation(const Scenario& scenario, const std::string& assets_dir, const RunOptions& options) {
-  auto t0 = std::chrono::steady_clock::now();
+RunReport run_curve(const Simulation& sim, RowSink& sink, const RunOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Scenario& scenario = sim.scenario();
   RunReport report;
-  report.threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  // Epochs run in parallel on `threads` workers, each rendering single-threaded (see compute).
-  Simulation sim(scenario, SimulationOptions{assets_dir, 1});
-  report.setup_s = seconds_since(t0);
+  report.threads = worker_count(options.threads);
+  report.setup_s = sim.setup_s();
   report.exposure_samples = sim.exposure_samples();
-
-  LightCurveWriterOptions wopt;
-  wopt.out_dir = options.out_dir;
-  wopt.expected_rows = sim.epoch_count();
-  LightCurveWriter writer(sim.layout(), wopt);
-  Progress::Options popt;
-  popt.mode = options.progress;
-  popt.unit = "epochs";
-  Progress progress("simulate", sim.epoch_count(), popt);
-  const int every = scenario.outputs.frames_every;
+  const int every = options.out_dir.empty() ? 0 : scenario.outputs.frames_every;
   if (every > 0) std::filesystem::create_directories(options.out_dir + "/frames");
   auto compute = [&](std::uint64_t i) {
     // One render per worker thread at a time: the workers already fill the cores, and nested
@@ -61,12 +58,11 @@ RunReport run_simulation(const Scenario& scenario, const std::string& assets_dir
     });
     return row;
   };
-  compute_rows_ordered(sim.epoch_count(), report.threads, writer, compute, &progress);
-  progress.finish();
+  compute_rows_ordered(sim.epoch_count(), report.threads, sink, compute, options.control);
 
   report.epochs = sim.epoch_count();
   report.stages = sim.stage_times();
-  report.wall_s = seconds_since(t0);
+  report.wall_s = report.setup_s + seconds_since(t0);
   RunMetadata meta;
   meta.scenario = scenario.source;
   meta.glint_version = kVersion;
@@ -80,7 +76,35 @@ RunReport run_simulation(const Scenario& scenario, const std::string& assets_dir
                           {"wall", report.wall_s}};
   meta.bands = bands_metadata(sim.bands(), scenario.observing.extinction);
   meta.extra = {{"model", sim.model().name}, {"exposure_samples", report.exposure_samples}, {"epochs", report.epochs}};
-  writer.finish(make_run_metadata(meta));
+  if (sim.curve_index() != 0) meta.extra["curve_index"] = sim.curve_index();
+  sink.finish(make_run_metadata(meta));
+  return report;
+}
+
+RunReport run_simulation(const Scenario& scenario, const std::string& assets_dir, const RunOptions& options) {
+  // Epochs run in parallel on the workers, each rendering single-threaded (see run_curve).
+  Simulation sim(scenario, SimulationOptions{assets_dir, 1});
+
+  LightCurveWriterOptions wopt;
+  wopt.out_dir = options.out_dir;
+  wopt.expected_rows = sim.epoch_count();
+  LightCurveWriter writer(sim.layout(), wopt);
+
+  // The terminal progress bar is one observer of the run control.
+  RunControl local;
+  RunOptions opt = options;
+  if (!opt.control) opt.control = &local;
+  Progress::Options popt;
+  popt.mode = options.progress;
+  popt.unit = "epochs";
+  auto progress = std::make_shared<Progress>("simulate", sim.epoch_count(), popt);
+  opt.control->on_progress([progress, last = std::uint64_t{0}](std::uint64_t done, std::uint64_t) mutable {
+    progress->tick(done - last);  // calls are serialised, done non-decreasing
+    last = done;
+  });
+  RunReport report = run_curve(sim, writer, opt);
+  progress->finish();
+
   if (scenario.outputs.plot) {
     PlotSeries& series = writer.plot_series();
     series.title = (scenario.name.empty() ? sim.model().name : scenario.name) + " (" + format_iso8601_utc(scenario.time.start, 0) + ")";

@@ -1,17 +1,22 @@
 #pragma once
-// Runs a whole scenario into a folder: lightcurve.csv, lightcurve.json, lightcurve.png.
-// The CLI's `glint simulate` and the HTTP job runner both call this.
+// Runs light curves. run_curve: one curve of a Simulation through any RowSink, cancellable,
+// on the shared executor — what every front end calls (the CLI's files, a survey's in-memory
+// series, a service job). run_simulation: a whole scenario into a folder (lightcurve.csv,
+// lightcurve.json, lightcurve.png and frames), the CLI's `glint simulate`.
 #include <string>
 
 #include "dynamics/core/progress.hpp"
+#include "server/pipeline/row_sink.hpp"
+#include "server/pipeline/run_control.hpp"
 #include "server/pipeline/simulation.hpp"
 
 namespace glint::server {
 
 struct RunOptions {
-  std::string out_dir;
+  std::string out_dir;             ///< run_simulation: the folder; run_curve: frames go here if the scenario asks (empty: none)
   int threads = 0;                 ///< epoch workers (0 = all cores)
-  Progress::Mode progress = Progress::Mode::automatic;
+  Progress::Mode progress = Progress::Mode::automatic;  ///< run_simulation's terminal observer
+  RunControl* control = nullptr;   ///< cancellation and progress observers (optional)
 };
 
 struct RunReport {
@@ -23,6 +28,12 @@ struct RunReport {
   int exposure_samples = 1;
 };
 
+/// Every epoch of `sim` into `sink`, then sink.finish(metadata of the run). A failure aborts
+/// the sink and rethrows; a cancellation (options.control) aborts it and throws RunCancelled.
+RunReport run_curve(const Simulation& sim, RowSink& sink, const RunOptions& options);
+
+/// The scenario into options.out_dir; throws RunCancelled if options.control was cancelled
+/// (no final file is written then).
 RunReport run_simulation(const Scenario& scenario, const std::string& assets_dir, const RunOptions& options);
 
 }  // namespace glint::server

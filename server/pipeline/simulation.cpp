@@ -20,6 +20,7 @@
 #include "renderer/model/load_model.hpp"
 #include "renderer/model/mass_properties.hpp"
 #include "renderer/photometry/magnitude.hpp"
+#include "server/output/visibility.hpp"
 #include "server/pipeline/attitude_setup.hpp"
 #include "server/pipeline/scenario_objects.hpp"
 #include "server/scenario/scenario_check.hpp"
@@ -64,25 +65,31 @@ render::ViewGeometry Simulation::view_geometry(const View& v) const {
 
 Simulation::Simulation(const Scenario& scenario, const SimulationOptions& options)
     : scenario_(scenario), options_(options) {
-  check_scenario_references(scenario_, options_.assets_dir);
-  auto all_bands = render::load_bands(options_.assets_dir);
-  for (std::size_t i = 0; i < scenario_.render.bands.size(); ++i)
-    bands_.push_back(render::find_band(all_bands, scenario_.render.bands[i], "/render/bands/" + std::to_string(i)));
+  const auto t0 = std::chrono::steady_clock::now();
+  ScenarioReferences refs = check_scenario_references(scenario_, options_.assets_dir);
+  assets_ = build_object_assets(scenario_, std::move(refs.object), options_.threads);
+  build_curve(std::move(refs.curve));
+  setup_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
-  // Object: model with the scenario's articulation and material overrides.
-  model_ = std::make_unique<render::Model>(load_configured_model(scenario_.object, options_.assets_dir));
-  base_angles_ = render::default_angles(*model_);
-  materials_ = std::make_unique<render::MaterialLibrary>(load_materials_for(*model_, scenario_.object, options_.assets_dir));
-  engine_ = make_engine(*model_, *materials_, scenario_.render, options_.threads);
+Simulation::Simulation(const Scenario& scenario, std::shared_ptr<const ObjectAssets> assets, const SimulationOptions& options)
+    : scenario_(scenario), options_(options), assets_(std::move(assets)) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!assets_) throw std::invalid_argument("Simulation: no object assets");
+  if (!assets_->fits(scenario_))
+    throw std::invalid_argument("Simulation: the object assets were built from other /object or /render sections");
+  build_curve(check_curve_references(scenario_, options_.assets_dir));
+  setup_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
-  // Orbit and site.
-  auto orbit = make_orbit(scenario_.orbit);
-  geometry_ = std::make_shared<GeometryCalculator>(orbit, make_site(scenario_.observer, options_.assets_dir));
+void Simulation::build_curve(CurveReferences curve) {
+  const render::Model& model = assets_->model;
+  geometry_ = std::make_shared<GeometryCalculator>(curve.orbit, curve.site);
 
   // Attitude over the whole span. The initial state is at start_utc; analytic sources evaluate
   // anywhere, numerical ones integrate [start, start + span] (the emission time of the first
   // epoch is τ earlier: PerturbedSource accepts that small margin, see docs/decisions.md).
-  AttitudeSetup setup = make_attitude_setup(scenario_, *model_, base_angles_, orbit);
+  AttitudeSetup setup = make_attitude_setup(scenario_, model, assets_->base_angles, curve.orbit);
   const double span_s = scenario_.time.offsets_s.back() + 0.5 * scenario_.time.exposure_s + 1.0;
   body_ = std::make_unique<RigidBody>(setup.body);
   attitude_ = make_attitude_source(setup.config, *body_, setup.environment, scenario_.time.start, span_s, setup.facets,
@@ -92,13 +99,13 @@ Simulation::Simulation(const Scenario& scenario, const SimulationOptions& option
 
   layout_.bands = scenario_.render.bands;
   layout_.extra_columns = {"light_time_s", "sun_el_deg", "omega_e_radps", "id_kgm2", "alpha_deg", "beta_deg", "p_phi_s", "p_psi_s"};
-  for (const auto& j : model_->joints) layout_.extra_columns.push_back("joint_" + j.name + "_deg");
+  for (const auto& j : model.joints) layout_.extra_columns.push_back("joint_" + j.name + "_deg");
 }
 
 Simulation::~Simulation() = default;
 
 render::JointAngles Simulation::joint_angles_at(double t_s, const Eigen::Vector3d& sun_dir_body) const {
-  return render::articulate(*model_, base_angles_, t_s, sun_dir_body);
+  return render::articulate(assets_->model, assets_->base_angles, t_s, sun_dir_body);
 }
 
 Simulation::View Simulation::view_at(const Epoch& t_obs, double t_s) const {
@@ -114,7 +121,7 @@ Simulation::View Simulation::view_at(const Epoch& t_obs, double t_s) const {
     v.sun_dir_body = (v.body_from_gcrs * v.geometry.sat_to_sun_gcrs).normalized();
     v.obs_dir_body = (v.body_from_gcrs * v.geometry.sat_to_obs_gcrs).normalized();
     v.angles = joint_angles_at(t_s - v.geometry.light_time_s, v.sun_dir_body);
-    v.pose = render::pose_model(*model_, v.angles);
+    v.pose = render::pose_model(assets_->model, v.angles);
   }
   return v;
 }
@@ -142,11 +149,8 @@ LightCurveRow Simulation::compute_row(std::size_t index) const {
   row.omega_body_rad_s = to_array(centre.attitude.omega_B_radps);
 
   const ObservingSpec& obs = scenario_.observing;
-  if (g.sunlit_fraction <= 0.0) row.flags |= kFlagUmbra;
-  else if (g.sunlit_fraction < 1.0) row.flags |= kFlagPenumbra;
-  if (g.el_rad < 0.0) row.flags |= kFlagBelowHorizon;
-  else if (g.el_rad * kRad2Deg < obs.min_elevation_deg) row.flags |= kFlagBelowMinElevation;
-  if (g.sun_el_rad * kRad2Deg > obs.max_sun_elevation_deg) row.flags |= kFlagDaylight;
+  row.flags = visibility_flags(g.sunlit_fraction, row.el_deg, g.sun_el_rad * kRad2Deg,
+                               VisibilityLimits{obs.min_elevation_deg, obs.max_sun_elevation_deg});
 
   // Tumbling elements and joint angles (extra columns, in layout order).
   TumblingElements te = tumbling_elements(*body_, centre.attitude, g.t_emit, g.sat_to_sun_gcrs);
@@ -154,12 +158,13 @@ LightCurveRow Simulation::compute_row(std::size_t index) const {
                te.beta_rad * kRad2Deg, te.p_phi_s, te.p_psi_s};
   for (double a : centre.angles) row.extra.push_back(a * kRad2Deg);
 
-  row.bands.resize(bands_.size());
+  const std::vector<render::Band>& bands = assets_->bands;
+  row.bands.resize(bands.size());
   if (row.flags & kUnobservableFlags) return row;  // kept and flagged; nothing to render
 
   // Irradiance averaged over the exposure: sub-sample k at the centre of the k-th slice.
   const int n_sub = exposure_samples_;
-  std::vector<double> sum(bands_.size(), 0.0), var(bands_.size(), 0.0), sum_unshadowed(bands_.size(), 0.0);
+  std::vector<double> sum(bands.size(), 0.0), var(bands.size(), 0.0), sum_unshadowed(bands.size(), 0.0);
   std::uint64_t samples = 0;
   for (int k = 0; k < n_sub; ++k) {
     View sub_view;
@@ -172,12 +177,13 @@ LightCurveRow Simulation::compute_row(std::size_t index) const {
     render::RenderResult r;
     {
       StageTimer timer{ns_render_};
-      r = engine_->render(v->pose, view_geometry(*v), index * kSubsampleStride + k, nullptr);
+      r = assets_->engine->render(v->pose, view_geometry(*v), render::SampleKey{options_.curve_index, index * kSubsampleStride + k},
+                                  nullptr);
     }
     // Scale to the centre's ranges so one magnitude formula applies to the average.
     const EpochGeometry& gk = v->geometry;
     double w = gk.sunlit_fraction * std::pow(g.range_m / gk.range_m, 2) * std::pow(g.sun_distance_m / gk.sun_distance_m, 2);
-    for (std::size_t b = 0; b < bands_.size(); ++b) {
+    for (std::size_t b = 0; b < bands.size(); ++b) {
       sum[b] += w * r.bands[b].intensity_m2;
       var[b] += std::pow(w * r.bands[b].sigma_m2, 2);
       sum_unshadowed[b] += r.bands[b].intensity_m2;
@@ -186,30 +192,19 @@ LightCurveRow Simulation::compute_row(std::size_t index) const {
   }
 
   StageTimer timer{ns_photometry_};
-  bool any_signal = false;
-  for (std::size_t b = 0; b < bands_.size(); ++b) {
-    double intensity = sum[b] / n_sub;
-    double sigma = std::sqrt(var[b]) / n_sub;
-    BandSample& s = row.bands[b];
-    s.intensity_m2 = sum_unshadowed[b] / n_sub;  // fully sunlit, as the column contract says
-    s.intensity_sigma_m2 = sigma;
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    const double sigma = std::sqrt(var[b]) / n_sub;
     render::PhotometryInput in;
-    in.intensity_m2 = intensity;
+    in.intensity_m2 = sum[b] / n_sub;
     in.intensity_sigma_m2 = sigma;
     in.range_m = g.range_m;
     in.sun_distance_m = g.sun_distance_m;
-    in.sunlit_fraction = 1.0;  // ν is already inside `intensity`, per sub-sample
+    in.sunlit_fraction = 1.0;  // ν is already inside the intensity, per sub-sample
     if (obs.extinction && row.airmass) in.airmass = *row.airmass;
-    if (auto m = render::apparent_magnitude(bands_[b], in)) {
-      s.mag = m->mag;
-      s.mag_sigma = m->sigma_mag;
-      if (obs.extinction) s.extinction_mag = m->extinction_mag;
-      any_signal = true;
-    }
-  }
-  if (!any_signal) {
-    row.flags |= kFlagNoSignal;
-    for (auto& s : row.bands) s.mag.reset(), s.mag_sigma.reset(), s.extinction_mag.reset();
+    // The per-band rule (visibility.hpp): a band without signal adds no_signal, the others keep theirs.
+    BandSample& s = row.bands[b];
+    s = make_band_sample(bands[b], in, true, row.flags);
+    s.intensity_m2 = sum_unshadowed[b] / n_sub;  // fully sunlit, as the column contract says
   }
   return row;
 }
@@ -218,7 +213,8 @@ Simulation::Frame Simulation::render_frame(std::size_t index, render::FrameImage
   const double t_s = scenario_.time.offsets_s.at(index);
   View v = view_at(scenario_.time.start + t_s, t_s);
   Frame f;
-  f.result = engine_->render(v.pose, view_geometry(v), index * kSubsampleStride, images);
+  f.result = assets_->engine->render(v.pose, view_geometry(v), render::SampleKey{options_.curve_index, index * kSubsampleStride},
+                                     images);
   f.sun_dir_body = v.sun_dir_body;
   f.obs_dir_body = v.obs_dir_body;
   f.phase_angle_deg = v.geometry.phase_angle_rad * kRad2Deg;

@@ -1,8 +1,9 @@
 #pragma once
-// The light-curve pipeline: one scenario in, one LightCurveRow per epoch out. Everything that
-// does not change per epoch (model, BVHs, orbit, attitude history, bands) is built once in the
-// constructor; compute_row() is const and thread-safe, so the CLI, surveys and the HTTP
-// service all drive the same object with their own threads and sinks.
+// The light-curve pipeline: one scenario in, one LightCurveRow per epoch out. The object assets
+// (model, materials, bands, render engine with its BVHs) are shared by every curve of the same
+// object (object_assets.hpp); the per-curve state (orbit, site, attitude history, time grid)
+// is built once in the constructor. compute_row() is const and thread-safe, so the CLI, surveys
+// and the HTTP service all drive the same object with their own threads and sinks.
 //
 // Per epoch (t = reception time at the site):
 //   geometry(t) → t_emit = t − τ → attitude q_BN(t_emit) → joint angles (fixed, table,
@@ -17,6 +18,7 @@
 #include "renderer/model/model.hpp"
 #include "renderer/photometry/band.hpp"
 #include "server/output/lightcurve_row.hpp"
+#include "server/pipeline/object_assets.hpp"
 #include "server/scenario/scenario.hpp"
 
 namespace glint {
@@ -34,7 +36,8 @@ namespace glint::server {
 
 struct SimulationOptions {
   std::string assets_dir;
-  int threads = 0;  ///< render threads inside one epoch (0 = all)
+  int threads = 0;               ///< render threads inside one epoch (0 = all)
+  std::uint64_t curve_index = 0;  ///< the curve's part of the sampling key (0 for a single curve)
 };
 
 /// Wall-clock seconds spent per stage, summed over worker threads.
@@ -44,17 +47,24 @@ struct StageTimes {
 
 class Simulation {
  public:
-  /// Checks the scenario's references and builds everything; InputError for bad input.
+  /// Checks the scenario's references and builds everything, assets included; InputError for bad input.
   Simulation(const Scenario& scenario, const SimulationOptions& options);
+  /// One curve over shared assets built from the same /object and /render sections
+  /// (std::invalid_argument otherwise); checks and builds only the per-curve state.
+  Simulation(const Scenario& scenario, std::shared_ptr<const ObjectAssets> assets, const SimulationOptions& options);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
   std::size_t epoch_count() const { return scenario_.time.offsets_s.size(); }
   const LightCurveLayout& layout() const { return layout_; }
-  const std::vector<render::Band>& bands() const { return bands_; }
+  const std::vector<render::Band>& bands() const { return assets_->bands; }
   const Scenario& scenario() const { return scenario_; }
-  const render::Model& model() const { return *model_; }
+  const render::Model& model() const { return assets_->model; }
+  const std::shared_ptr<const ObjectAssets>& assets() const { return assets_; }
+  std::uint64_t curve_index() const { return options_.curve_index; }
+  /// [s] building the assets (if this Simulation built them) and the per-curve state.
+  double setup_s() const { return setup_s_; }
   /// Sub-samples per exposure in use (1 without exposure).
   int exposure_samples() const { return exposure_samples_; }
 
@@ -76,18 +86,17 @@ class Simulation {
   render::ViewGeometry view_geometry(const View& v) const;
   render::JointAngles joint_angles_at(double t_s, const Eigen::Vector3d& sun_dir_body) const;
 
+  void build_curve(CurveReferences curve);
+
   Scenario scenario_;
   SimulationOptions options_;
-  std::vector<render::Band> bands_;
+  std::shared_ptr<const ObjectAssets> assets_;
   LightCurveLayout layout_;
-  std::unique_ptr<render::Model> model_;
-  std::unique_ptr<render::MaterialLibrary> materials_;
-  std::unique_ptr<render::RenderEngine> engine_;
   std::shared_ptr<GeometryCalculator> geometry_;
   std::shared_ptr<AttitudeSource> attitude_;
   std::unique_ptr<RigidBody> body_;
-  render::JointAngles base_angles_;
   int exposure_samples_ = 1;
+  double setup_s_ = 0.0;
   mutable std::atomic<std::uint64_t> ns_geometry_{0}, ns_attitude_{0}, ns_render_{0}, ns_photometry_{0};
 };
 

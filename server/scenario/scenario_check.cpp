@@ -17,11 +17,11 @@ namespace {
   throw InputError(e.code(), where, e.message());
 }
 
-void check_orbit(const OrbitSpec& orbit) {
-  if (orbit.kind != OrbitSpec::Kind::tle) return;
+std::shared_ptr<const OrbitPropagator> check_orbit(const OrbitSpec& orbit) {
+  if (orbit.kind != OrbitSpec::Kind::tle) return make_orbit(orbit);
   try {
     Tle tle = parse_tle(orbit.tle_lines);
-    make_orbit_from_tle(tle);  // SGP4 initialisation rejects impossible elements
+    return make_orbit_from_tle(tle);  // SGP4 initialisation rejects impossible elements
   } catch (const InputError& e) {
     rethrow_at(e, "/orbit/tle");
   } catch (const ComputeError& e) {
@@ -29,17 +29,20 @@ void check_orbit(const OrbitSpec& orbit) {
   }
 }
 
-void check_observer(const ObserverSpec& obs, const std::string& assets_dir) {
+Site check_observer(const ObserverSpec& obs, const std::string& assets_dir) {
+  if (!obs.site) return make_site(obs, assets_dir);  // custom coordinates name their own fields
   try {
-    if (obs.site) find_site(assets_dir, *obs.site);
+    return make_site(obs, assets_dir);
   } catch (const InputError& e) {
     throw InputError(e.code(), "/observer/site", e.message());
   }
 }
 
-void check_render(const RenderSpec& render, const std::string& assets_dir) {
-  auto bands = render::load_bands(assets_dir);
-  for (std::size_t i = 0; i < render.bands.size(); ++i) render::find_band(bands, render.bands[i], "/render/bands/" + std::to_string(i));
+std::vector<render::Band> check_render(const RenderSpec& render, const std::string& assets_dir) {
+  auto all = render::load_bands(assets_dir);
+  std::vector<render::Band> bands;
+  for (std::size_t i = 0; i < render.bands.size(); ++i)
+    bands.push_back(render::find_band(all, render.bands[i], "/render/bands/" + std::to_string(i)));
   try {
     render::validate_render_settings(render_settings(render));
   } catch (const InputError& e) {
@@ -47,21 +50,32 @@ void check_render(const RenderSpec& render, const std::string& assets_dir) {
     std::string key = e.where() == "target_rel_noise" ? "target_noise" : e.where();
     throw InputError(e.code(), "/render/" + key, e.message());
   }
-}
-
-void check_object(const ObjectSpec& object, const std::string& assets_dir) {
-  render::Model model = load_configured_model(object, assets_dir);  // model, joints, parts
-  load_materials_for(model, object, assets_dir);                    // every material exists
+  return bands;
 }
 
 }  // namespace
 
-void check_scenario_references(const Scenario& scenario, const std::string& assets_dir) {
-  check_orbit(scenario.orbit);
-  check_observer(scenario.observer, assets_dir);
-  check_render(scenario.render, assets_dir);
-  check_object(scenario.object, assets_dir);
+ObjectReferences check_object_references(const Scenario& scenario, const std::string& assets_dir) {
+  ObjectReferences r;
+  r.bands = check_render(scenario.render, assets_dir);
+  r.model = load_configured_model(scenario.object, assets_dir);                   // model, joints, parts
+  r.materials = load_materials_for(r.model, scenario.object, assets_dir);         // every material exists
+  return r;
+}
+
+CurveReferences check_curve_references(const Scenario& scenario, const std::string& assets_dir) {
+  CurveReferences r{check_orbit(scenario.orbit), check_observer(scenario.observer, assets_dir)};
   parse_attitude_config(scenario.attitude.settings, "/attitude");  // its own strict reader
+  return r;
+}
+
+ScenarioReferences check_scenario_references(const Scenario& scenario, const std::string& assets_dir) {
+  // The historical order of the checks (first error reported): orbit, observer, render, object, attitude.
+  std::shared_ptr<const OrbitPropagator> orbit = check_orbit(scenario.orbit);
+  Site site = check_observer(scenario.observer, assets_dir);
+  ObjectReferences object = check_object_references(scenario, assets_dir);
+  parse_attitude_config(scenario.attitude.settings, "/attitude");
+  return {std::move(object), {std::move(orbit), std::move(site)}};
 }
 
 }  // namespace glint::server

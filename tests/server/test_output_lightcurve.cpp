@@ -17,7 +17,7 @@
 #include "dynamics/core/error.hpp"
 
 #include "server/output/lightcurve_writer.hpp"
-#include "server/output/ordered_workers.hpp"
+#include "server/pipeline/ordered_workers.hpp"
 #include "server/output/read_lightcurve.hpp"
 #include "server/output/number_format.hpp"
 
@@ -44,6 +44,14 @@ std::vector<std::string> split(const std::string& line, char sep) {
   while (std::getline(is, cell, sep)) out.push_back(cell);
   if (!line.empty() && line.back() == sep) out.emplace_back();
   return out;
+}
+// Temporary files of the writer (<name>.<pid>-<n>.part) left in `dir`.
+int part_files(const std::string& dir) {
+  int n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".part") ++n;
+  return n;
 }
 std::vector<std::string> lines_of(const std::string& s) {
   std::vector<std::string> out;
@@ -180,7 +188,7 @@ TEST_CASE("Rows pushed out of order from 4 threads give byte-identical files", "
   CHECK(csv1.size() > 100000);
   CHECK(csv1 == csv4);
   CHECK(slurp(d1 + "/lightcurve.json") == slurp(d4 + "/lightcurve.json"));  // same metadata here
-  CHECK_FALSE(fs::exists(d1 + "/lightcurve.csv.part"));
+  CHECK(part_files(d1) == 0);
   fs::remove_all(d1);
   fs::remove_all(d4);
 }
@@ -328,20 +336,22 @@ TEST_CASE("An unfinished writer leaves no files behind", "[output]") {
   {
     LightCurveWriter w(layout(), {d, true, true, false, std::nullopt, 3});
     w.push(make_row(0));
-    CHECK(fs::exists(d + "/lightcurve.csv.part"));
+    CHECK(part_files(d) == 2);  // csv and json, under unique temporary names
   }
-  CHECK_FALSE(fs::exists(d + "/lightcurve.csv.part"));
+  CHECK(part_files(d) == 0);
   CHECK_FALSE(fs::exists(d + "/lightcurve.csv"));
   CHECK_FALSE(fs::exists(d + "/lightcurve.json"));
   fs::remove_all(d);
 }
 
-TEST_CASE("An unwritable output folder is an InputError on --out", "[output]") {
+TEST_CASE("An unwritable output folder is an InputError naming the folder, not a CLI flag", "[output]") {
   try {
     LightCurveWriter w(layout(), {"/proc/glint_cannot_write_here", true, true, false, std::nullopt, 3});
     FAIL("no throw");
   } catch (const InputError& e) {
-    CHECK(e.where() == "--out");
+    CHECK(e.code() == "cannot_write");
+    CHECK(e.where() == "/proc/glint_cannot_write_here");
+    CHECK(std::string(e.what()).find("--") == std::string::npos);
   }
 }
 
@@ -354,11 +364,17 @@ TEST_CASE("compute_rows_ordered: same bytes with 1 and 3 threads, bounded buffer
     LightCurveWriterOptions o{d, true, true, false, kRows, 6};
     o.reorder_capacity = 8;
     LightCurveWriter w(layout(), o);
-    Progress::Options po;
-    po.mode = Progress::Mode::quiet;
-    Progress p("t", kRows, po);
-    compute_rows_ordered(kRows, threads, w, [](std::uint64_t i) { return make_row(i); }, &p);
-    CHECK(p.done() == kRows);
+    RunControl control;
+    std::uint64_t reported = 0, calls = 0;
+    control.on_progress([&](std::uint64_t done, std::uint64_t total) {
+      CHECK(done >= reported);  // serialised and non-decreasing
+      CHECK(total == kRows);
+      reported = done;
+      ++calls;
+    });
+    compute_rows_ordered(kRows, threads, w, [](std::uint64_t i) { return make_row(i); }, &control);
+    CHECK(reported == kRows);
+    CHECK(calls == kRows);
     CHECK(w.max_pending() < 8);
     w.finish(metadata());
     text[k++] = slurp(d + "/lightcurve.csv");
@@ -386,7 +402,7 @@ TEST_CASE("compute_rows_ordered: a failing epoch stops the run and leaves no fil
     CHECK_THROWS_AS(w.finish(metadata()), std::logic_error);
   }
   CHECK_FALSE(fs::exists(d + "/lightcurve.csv"));
-  CHECK_FALSE(fs::exists(d + "/lightcurve.csv.part"));
+  CHECK(part_files(d) == 0);
   fs::remove_all(d);
 }
 

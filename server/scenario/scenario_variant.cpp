@@ -1,0 +1,11 @@
+#include "server/scenario/scenario_variant.hpp"
+
+namespace glint::server {
+
+Scenario derive_scenario(const Scenario& base, const nlohmann::json& merge_patch) {
+  nlohmann::json doc = base.source;
+  doc.merge_patch(merge_patch);
+  return parse_scenario(doc);
+}
+
+}  // namespace glint::server
