@@ -28,14 +28,14 @@ Eigen::Quaterniond quat(JsonReader& r, const std::string& key) {
   const auto v = r.get_numbers(key, 4);
   Eigen::Quaterniond q(v[0], v[1], v[2], v[3]);
   if (std::abs(q.norm() - 1.0) > 1e-6)
-    r.fail(key, "invalid_value", "expected a unit quaternion [w, x, y, z] (|q| = 1 ± 1e-6), found |q| = " + std::to_string(q.norm()));
+    r.fail(key, ErrorCode::invalid_value, "expected a unit quaternion [w, x, y, z] (|q| = 1 ± 1e-6), found |q| = " + std::to_string(q.norm()));
   return q.normalized();
 }
 
 void parse_initial(JsonReader& r, AttitudeConfig& c) {
   if (r.has("elements")) {
     if (r.has("q0") || r.has("omega0_radps"))
-      r.fail("elements", "conflicting_fields", "give either \"elements\" or \"q0\" + \"omega0_radps\", not both");
+      r.fail("elements", ErrorCode::conflicting_fields, "give either \"elements\" or \"q0\" + \"omega0_radps\", not both");
     JsonReader e = r.object("elements");
     TumblingElementsInput el;
     el.pointer = e.pointer();
@@ -125,10 +125,10 @@ void parse_integrator(JsonReader& i, IntegratorConfig& c) {
 Eigen::Matrix3d parse_matrix3(const nlohmann::json& v, const std::string& pointer) {
   Eigen::Matrix3d m;
   if (!v.is_array() || v.size() != 3)
-    throw InputError("wrong_type", pointer, "expected a 3x3 matrix [[..],[..],[..]], found " + json_excerpt(v));
+    throw InputError(ErrorCode::wrong_type, pointer, "expected a 3x3 matrix [[..],[..],[..]], found " + json_excerpt(v));
   for (int i = 0; i < 3; ++i) {
     const std::string row = pointer + "/" + std::to_string(i);
-    if (!v[i].is_array() || v[i].size() != 3) throw InputError("wrong_type", row, "expected a row of 3 numbers, found " + json_excerpt(v[i]));
+    if (!v[i].is_array() || v[i].size() != 3) throw InputError(ErrorCode::wrong_type, row, "expected a row of 3 numbers, found " + json_excerpt(v[i]));
     for (int j = 0; j < 3; ++j) m(i, j) = checked_number(v[i][j], row + "/" + std::to_string(j), Range{});
   }
   return m;
@@ -157,7 +157,7 @@ AttitudeConfig parse_attitude_config(const nlohmann::json& attitude, const std::
       if (r.has("boresight_body")) c.boresight_body = vec3(r, "boresight_body");
       if (r.has("secondary_body")) c.secondary_body = vec3(r, "secondary_body");
       if (c.boresight_body.norm() == 0 || c.boresight_body.normalized().cross(c.secondary_body.normalized()).norm() < 1e-6)
-        r.fail("secondary_body", "invalid_value", "boresight_body and secondary_body must be non-zero and not parallel");
+        r.fail("secondary_body", ErrorCode::invalid_value, "boresight_body and secondary_body must be non-zero and not parallel");
     }
   }
   r.finish();
@@ -178,7 +178,7 @@ InitialAttitude resolve_elements(const TumblingElementsInput& el, const RigidBod
     std::ostringstream os;
     os << "I_d = " << id << " kg m^2 is not in the " << (lam ? "LAM range [I_l, I_i) = [" : "SAM range (I_i, I_s] = (") << (lam ? il : ii)
        << ", " << (lam ? ii : is) << (lam ? ")" : "]") << " of this body (mode " << el.mode << ")";
-    throw InputError("inconsistent_elements", at, os.str());
+    throw InputError(ErrorCode::inconsistent_elements, at, os.str());
   }
   double we;
   if (el.omega_e_radps) we = *el.omega_e_radps;
@@ -193,7 +193,7 @@ InitialAttitude resolve_elements(const TumblingElementsInput& el, const RigidBod
     const double ra = *el.ra_deg * kDeg, dec = *el.dec_deg * kDeg;
     h_N = {std::cos(dec) * std::cos(ra), std::cos(dec) * std::sin(ra), std::sin(dec)};
   } else {
-    if (!env) throw InputError("invalid_value", at + "/pole", "alpha/beta poles need an orbit (the Sun direction)");
+    if (!env) throw InputError(ErrorCode::invalid_value, at + "/pole", "alpha/beta poles need an orbit (the Sun direction)");
     const EnvironmentSample e = env->at(start);
     const double a = *el.alpha_deg * kDeg, b = *el.beta_deg * kDeg;
     const Eigen::Vector3d h_O(std::cos(a) * std::sin(b), std::sin(a) * std::sin(b), std::cos(b));
@@ -239,18 +239,18 @@ std::vector<std::shared_ptr<const TorqueModel>> make_torques(const AttitudeConfi
     t.push_back(std::make_shared<GeopotentialGravityGradient>(body, field));
   }
   if (c.srp) {
-    if (facets.empty()) throw InputError("invalid_value", at + "/srp", "SRP torque needs the object's facets (a shape model)");
+    if (facets.empty()) throw InputError(ErrorCode::invalid_value, at + "/srp", "SRP torque needs the object's facets (a shape model)");
     t.push_back(std::make_shared<SrpTorque>(facets, nullptr, c.solar_constant_wpm2));
   }
   if (c.eddy_current) {
     const Igrf igrf = Igrf::load(assets_dir + "/igrf/IGRF14.shc");
     if (c.magnetic_tensor.isZero())
-      throw InputError("missing_field", at + "/eddy_current/magnetic_tensor",
+      throw InputError(ErrorCode::missing_field, at + "/eddy_current/magnetic_tensor",
                        "the eddy-current torque needs a magnetic tensor [kg^-1 m^2 s^3 A^2]: give one here or use a model that has one");
     t.push_back(std::make_shared<EddyCurrentTorque>(c.magnetic_tensor, igrf, start, span_s));
   }
   if (c.aerodynamic) {
-    if (facets.empty()) throw InputError("invalid_value", at + "/aerodynamic", "aerodynamic torque needs the object's facets (a shape model)");
+    if (facets.empty()) throw InputError(ErrorCode::invalid_value, at + "/aerodynamic", "aerodynamic torque needs the object's facets (a shape model)");
     std::vector<AeroFacet> af;
     for (const SrpFacet& f : facets) {
       // Facets without vertices: the second area moment of a point facet, A c cᵀ.

@@ -38,9 +38,9 @@ TabulatedSource::TabulatedSource(std::vector<Epoch> epochs, std::vector<Eigen::Q
 
 std::shared_ptr<TabulatedSource> TabulatedSource::load_csv(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw InputError("missing_file", path, "cannot open attitude table");
+  if (!in) throw InputError(ErrorCode::file_not_found, path, "cannot open attitude table");
   std::string line;
-  if (!std::getline(in, line)) throw InputError("invalid_file", path, "empty attitude table");
+  if (!std::getline(in, line)) throw InputError(ErrorCode::invalid_file, path, "empty attitude table");
   auto split = [](const std::string& s) {
     std::vector<std::string> out;
     std::stringstream ss(s);
@@ -57,7 +57,7 @@ std::shared_ptr<TabulatedSource> TabulatedSource::load_csv(const std::string& pa
   const std::vector<std::string> rates = {"omega_x_radps", "omega_y_radps", "omega_z_radps"};
   bool with_w = head.size() == 8 && std::equal(rates.begin(), rates.end(), head.begin() + 5);
   if (head.size() < 5 || !std::equal(base.begin(), base.end(), head.begin()) || !(head.size() == 5 || with_w))
-    throw InputError("invalid_file", path + ":1",
+    throw InputError(ErrorCode::invalid_file, path + ":1",
                      "header must be epoch_utc,q_w,q_x,q_y,q_z[,omega_x_radps,omega_y_radps,omega_z_radps]");
   std::vector<Epoch> t;
   std::vector<Eigen::Quaterniond> q;
@@ -68,27 +68,27 @@ std::shared_ptr<TabulatedSource> TabulatedSource::load_csv(const std::string& pa
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const auto f = split(line);
     const std::string where = path + ":" + std::to_string(lineno);
-    if (f.size() != head.size()) throw InputError("invalid_file", where, "expected " + std::to_string(head.size()) + " fields");
+    if (f.size() != head.size()) throw InputError(ErrorCode::invalid_file, where, "expected " + std::to_string(head.size()) + " fields");
     t.push_back(parse_iso8601_utc(f[0], where));
     double v[7];
     for (size_t k = 1; k < f.size(); ++k) {
       char* end = nullptr;
       v[k - 1] = std::strtod(f[k].c_str(), &end);
       if (end == f[k].c_str() || *end != '\0' || !std::isfinite(v[k - 1]))
-        throw InputError("invalid_file", where, "field '" + head[k] + "' is not a number: '" + f[k] + "'");
+        throw InputError(ErrorCode::invalid_file, where, "field '" + head[k] + "' is not a number: '" + f[k] + "'");
     }
     Eigen::Quaterniond qq(v[0], v[1], v[2], v[3]);
-    if (std::abs(qq.norm() - 1.0) > 1e-6) throw InputError("invalid_file", where, "quaternion is not unit (|q| must be 1 ± 1e-6)");
+    if (std::abs(qq.norm() - 1.0) > 1e-6) throw InputError(ErrorCode::invalid_file, where, "quaternion is not unit (|q| must be 1 ± 1e-6)");
     q.push_back(qq.normalized());
     if (with_w) w.emplace_back(v[4], v[5], v[6]);
-    if (t.size() > 1 && !(t[t.size() - 2] < t.back())) throw InputError("invalid_file", where, "epochs must increase strictly");
+    if (t.size() > 1 && !(t[t.size() - 2] < t.back())) throw InputError(ErrorCode::invalid_file, where, "epochs must increase strictly");
   }
-  if (t.size() < 2) throw InputError("invalid_file", path, "attitude table needs at least two rows");
+  if (t.size() < 2) throw InputError(ErrorCode::invalid_file, path, "attitude table needs at least two rows");
   return std::make_shared<TabulatedSource>(std::move(t), std::move(q), std::move(w));
 }
 
 AttitudeState TabulatedSource::at(const Epoch& t) const {
-  if (t < t_.front() || t_.back() < t) throw ComputeError("outside_span", "epoch outside the attitude table");
+  if (t < t_.front() || t_.back() < t) throw ComputeError(ErrorCode::outside_span, "epoch outside the attitude table");
   size_t i = static_cast<size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin());
   i = std::min(i == 0 ? 0 : i - 1, t_.size() - 2);
   const double dt = t_[i + 1] - t_[i];
@@ -121,9 +121,9 @@ PointingSource::PointingSource(Law law, std::shared_ptr<const OrbitEnvironment> 
                                const Eigen::Vector3d& boresight_B, const Eigen::Vector3d& secondary_B)
     : law_(law), env_(std::move(env)), q_inertial_(q_inertial.normalized()) {
   if (law_ != Law::inertial) {
-    if (!env_) throw InputError("invalid_value", "/attitude/law", "nadir and sun pointing need an orbit");
+    if (!env_) throw InputError(ErrorCode::invalid_value, "/attitude/law", "nadir and sun pointing need an orbit");
     if (boresight_B.norm() == 0 || boresight_B.normalized().cross(secondary_B.normalized()).norm() < 1e-6)
-      throw InputError("invalid_value", "/attitude/secondary_body", "boresight and secondary body axes must be non-zero and not parallel");
+      throw InputError(ErrorCode::invalid_value, "/attitude/secondary_body", "boresight and secondary body axes must be non-zero and not parallel");
   }
   body_triad_.col(0) = boresight_B;
   body_triad_.col(1) = secondary_B;

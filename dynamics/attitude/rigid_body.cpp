@@ -13,7 +13,7 @@ RigidBody RigidBody::from_inertia(const Eigen::Matrix3d& I, const std::string& w
   auto fail = [&](const std::string& why) {
     std::ostringstream os;
     os << "inertia tensor [kg m^2] must be a symmetric positive-definite 3x3 matrix of a physical body; " << why;
-    throw InputError("invalid_inertia", where, os.str());
+    throw InputError(ErrorCode::invalid_inertia, where, os.str());
   };
   if (!I.allFinite()) fail("found a non-finite entry");
   const double scale = I.cwiseAbs().maxCoeff();

@@ -12,7 +12,7 @@ namespace glint {
 class RigidBody {
  public:
   /// Validates and decomposes a full (possibly non-diagonal) inertia tensor [kg·m²] in B.
-  /// Throws InputError("invalid_inertia", where, …) unless symmetric, positive definite and
+  /// Throws InputError(ErrorCode::invalid_inertia, where, …) unless symmetric, positive definite and
   /// satisfying the triangle inequalities of a physical mass distribution.
   static RigidBody from_inertia(const Eigen::Matrix3d& inertia_B_kgm2, const std::string& where = "");
 

@@ -106,7 +106,7 @@ double period_ratio(double il, double ii, double is, double id, bool lam) {
 }
 
 double id_from_period_ratio(double il, double ii, double is, double ratio, bool lam, const std::string& where) {
-  auto fail = [&](const std::string& why) { throw InputError("inconsistent_elements", where, why); };
+  auto fail = [&](const std::string& why) { throw InputError(ErrorCode::inconsistent_elements, where, why); };
   if (!(ratio > 0) || !std::isfinite(ratio)) fail("period ratio P_psi/P_phi must be a positive finite number");
   if (lam ? !(ii > il) : !(is > ii)) fail(std::string("this body has no ") + (lam ? "LAM" : "SAM") + " states");
   // I_d ranges over the family; the ratio grows without bound towards the separatrix.
@@ -135,7 +135,7 @@ TorqueFreeSolution::TorqueFreeSolution(const RigidBody& body, const Eigen::Quate
                                        const Eigen::Vector3d& omega0_B, const std::string& where)
     : q0_BN_(q0_BN.normalized()), omega0_B_(omega0_B) {
   if (!omega0_B.allFinite() || omega0_B.norm() == 0.0)
-    throw InputError("invalid_value", where, "torque-free motion needs a non-zero, finite angular velocity");
+    throw InputError(ErrorCode::invalid_value, where, "torque-free motion needs a non-zero, finite angular velocity");
   const Eigen::Matrix3d& I = body.inertia();
   const Eigen::Vector3d hB = I * omega0_B;
   h_ = hB.norm();
@@ -162,7 +162,7 @@ TorqueFreeSolution::TorqueFreeSolution(const RigidBody& body, const Eigen::Quate
     std::ostringstream os;
     os << "state is within " << kSeparatrixTol << " (relative) of the separatrix (I_d = " << i_d_
        << " kg m^2, I_i = " << ii << " kg m^2); the analytic solution is refused there";
-    throw InputError("separatrix", where, os.str());
+    throw InputError(ErrorCode::separatrix, where, os.str());
   }
   const bool lam = i_d_ < ii;
   const Eigen::Matrix3d R_PB = body.principal_from_body();

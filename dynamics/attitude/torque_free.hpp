@@ -38,7 +38,7 @@ TumblingPeriods tumbling_periods(double i_l, double i_i, double i_s, double i_d,
 /// P_ψ / P_φ̄ (independent of ω_e; thesis 2.34-2.35).
 double period_ratio(double i_l, double i_i, double i_s, double i_d, bool lam);
 /// Inverse problem: I_d for a period ratio and mode family (LAM or SAM) by bisection.
-/// Throws InputError("inconsistent_elements", where, …) when no I_d of that family gives the ratio.
+/// Throws InputError(ErrorCode::inconsistent_elements, where, …) when no I_d of that family gives the ratio.
 double id_from_period_ratio(double i_l, double i_i, double i_s, double ratio, bool lam, const std::string& where = "");
 
 /// Rows x̂, ŷ, ẑ of the angular-momentum frame H in N: ẑ = Ĥ, x̂ along ẑ_N × Ĥ (thesis §2.3).

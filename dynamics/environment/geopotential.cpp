@@ -9,9 +9,9 @@ namespace glint {
 
 Geopotential Geopotential::load(const std::string& path, int max_degree) {
   if (max_degree < 0 || max_degree > kMaxHarmonicDegree)
-    throw InputError("invalid_value", path, "geopotential degree must be 0.." + std::to_string(kMaxHarmonicDegree));
+    throw InputError(ErrorCode::invalid_value, path, "geopotential degree must be 0.." + std::to_string(kMaxHarmonicDegree));
   std::ifstream in(path);
-  if (!in) throw InputError("missing_file", path, "cannot open geopotential coefficient file");
+  if (!in) throw InputError(ErrorCode::file_not_found, path, "cannot open geopotential coefficient file");
   Geopotential g;
   g.k_.resize(max_degree);
   g.k_.C(0, 0) = 1.0;
@@ -34,16 +34,16 @@ Geopotential Geopotential::load(const std::string& path, int max_degree) {
     int n, m;
     double c, s;
     if (!(ls >> n >> m >> c >> s) || m < 0 || m > n)
-      throw InputError("invalid_file", path + ":" + std::to_string(lineno), "expected 'n m C S'");
+      throw InputError(ErrorCode::invalid_file, path + ":" + std::to_string(lineno), "expected 'n m C S'");
     if (n > max_degree) continue;
     const double f = full_normalisation(n, m);
     g.k_.C(n, m) = c * f;
     g.k_.S(n, m) = s * f;
     if (n == max_degree) ++found;
   }
-  if (!(g.gm_ > 0) || !(g.r_ref_ > 0)) throw InputError("invalid_file", path, "missing '# GM_m3ps2' or '# R_ref_m' header");
+  if (!(g.gm_ > 0) || !(g.r_ref_ > 0)) throw InputError(ErrorCode::invalid_file, path, "missing '# GM_m3ps2' or '# R_ref_m' header");
   if (found < max_degree + 1)
-    throw InputError("invalid_value", path, "file has fewer coefficients than degree " + std::to_string(max_degree));
+    throw InputError(ErrorCode::invalid_value, path, "file has fewer coefficients than degree " + std::to_string(max_degree));
   return g;
 }
 

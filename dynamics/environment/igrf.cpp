@@ -9,7 +9,7 @@ namespace glint {
 
 Igrf Igrf::load(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw InputError("missing_file", path, "cannot open IGRF .shc file");
+  if (!in) throw InputError(ErrorCode::file_not_found, path, "cannot open IGRF .shc file");
   Igrf f;
   std::string line;
   bool have_header = false, have_years = false;
@@ -20,8 +20,8 @@ Igrf Igrf::load(const std::string& path) {
     std::istringstream ls(line);
     if (!have_header) {
       int nmin, nmax, ntimes;
-      if (!(ls >> nmin >> nmax >> ntimes)) throw InputError("invalid_file", path + ":" + std::to_string(lineno), "bad .shc header");
-      if (nmax < 1 || nmax > kMaxHarmonicDegree) throw InputError("invalid_file", path, "unsupported IGRF degree");
+      if (!(ls >> nmin >> nmax >> ntimes)) throw InputError(ErrorCode::invalid_file, path + ":" + std::to_string(lineno), "bad .shc header");
+      if (nmax < 1 || nmax > kMaxHarmonicDegree) throw InputError(ErrorCode::invalid_file, path, "unsupported IGRF degree");
       f.degree_ = nmax;
       f.epochs_.resize(ntimes);
       for (auto& e : f.epochs_) e.resize(nmax);
@@ -32,21 +32,21 @@ Igrf Igrf::load(const std::string& path) {
       double y;
       while (ls >> y) f.years_.push_back(y);
       if (f.years_.size() != f.epochs_.size())
-        throw InputError("invalid_file", path + ":" + std::to_string(lineno), "epoch count differs from header");
+        throw InputError(ErrorCode::invalid_file, path + ":" + std::to_string(lineno), "epoch count differs from header");
       have_years = true;
       continue;
     }
     int n, m;
     if (!(ls >> n >> m) || n < 1 || n > f.degree_ || std::abs(m) > n)
-      throw InputError("invalid_file", path + ":" + std::to_string(lineno), "expected 'n m values…'");
+      throw InputError(ErrorCode::invalid_file, path + ":" + std::to_string(lineno), "expected 'n m values…'");
     const double norm = schmidt_normalisation(n, std::abs(m)) * 1e-9;  // nT → T
     for (auto& e : f.epochs_) {
       double v;
-      if (!(ls >> v)) throw InputError("invalid_file", path + ":" + std::to_string(lineno), "missing coefficient value");
+      if (!(ls >> v)) throw InputError(ErrorCode::invalid_file, path + ":" + std::to_string(lineno), "missing coefficient value");
       (m >= 0 ? e.C(n, m) : e.S(n, -m)) = v * norm;
     }
   }
-  if (f.years_.size() < 2) throw InputError("invalid_file", path, "no coefficient epochs");
+  if (f.years_.size() < 2) throw InputError(ErrorCode::invalid_file, path, "no coefficient epochs");
   return f;
 }
 
@@ -54,7 +54,7 @@ HarmonicCoefficients Igrf::coefficients_at(double year) const {
   if (!(year >= years_.front() && year <= years_.back())) {
     std::ostringstream os;
     os << "IGRF is defined for " << years_.front() << "-" << years_.back() << ", not " << year;
-    throw InputError("out_of_range", "", os.str());
+    throw InputError(ErrorCode::out_of_range, "", os.str());
   }
   size_t i = 0;
   while (i + 2 < years_.size() && year > years_[i + 1]) ++i;

@@ -55,7 +55,7 @@ KeplerElements kepler_from_tle(const std::string& l1, const std::string& l2, con
   el.e = tle.eccentricity;
   el.argp_rad = tle.arg_perigee_deg * deg;
   el.mean_anomaly_rad = tle.mean_anomaly_deg * deg;
-  if (!(tle.mean_motion_rev_day > 0)) throw InputError("invalid_tle", where, "mean motion must be positive");
+  if (!(tle.mean_motion_rev_day > 0)) throw InputError(ErrorCode::invalid_tle, where, "mean motion must be positive");
   const double n = tle.mean_motion_rev_day * kTwoPi / 86400.0;
   el.a_m = std::cbrt(kMuEarth_m3ps2 / (n * n));
   return el;
@@ -63,7 +63,7 @@ KeplerElements kepler_from_tle(const std::string& l1, const std::string& l2, con
 
 KeplerEnvironment::KeplerEnvironment(KeplerElements el, const Epoch& start, double span_s)
     : el_(el), n_radps_(std::sqrt(kMuEarth_m3ps2 / (el.a_m * el.a_m * el.a_m))), t0_(start) {
-  if (!(el.a_m > 0) || !(el.e >= 0 && el.e < 1)) throw InputError("invalid_value", "", "Kepler elements need a > 0, 0 <= e < 1");
+  if (!(el.a_m > 0) || !(el.e >= 0 && el.e < 1)) throw InputError(ErrorCode::invalid_value, "", "Kepler elements need a > 0, 0 <= e < 1");
   pqw_to_gcrs_ = (Eigen::AngleAxisd(el.raan_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(el.i_rad, Eigen::Vector3d::UnitX()) *
                   Eigen::AngleAxisd(el.argp_rad, Eigen::Vector3d::UnitZ())).toRotationMatrix();
   const int n = static_cast<int>(std::ceil(std::max(0.0, span_s) / step_s_)) + 2;

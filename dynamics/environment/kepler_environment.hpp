@@ -19,7 +19,7 @@ struct KeplerElements {
 
 /// Kepler elements from a TLE's mean elements (a from the mean motion, μ = 3.986004418e14),
 /// treating TEME as GCRS: an approximation of the SGP4 orbit good to a few km for attitude
-/// torques. Throws InputError("invalid_tle", where, …) for malformed lines.
+/// torques. Throws InputError(ErrorCode::invalid_tle, where, …) for malformed lines.
 KeplerElements kepler_from_tle(const std::string& line1, const std::string& line2, const std::string& where = "");
 
 class KeplerEnvironment : public OrbitEnvironment {

@@ -47,9 +47,9 @@ bool host_little_endian() {
 
 SpkKernel::SpkKernel(const std::string& path) : path_(path) {
   std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError("file_not_found", path, "cannot open the SPK kernel");
+  if (!f) throw InputError(ErrorCode::file_not_found, path, "cannot open the SPK kernel");
   bytes_.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-  auto bad = [&](const std::string& why) { throw InputError("invalid_spk", path, why); };
+  auto bad = [&](const std::string& why) { throw InputError(ErrorCode::invalid_file, path, why); };
   if (bytes_.size() < 3 * kRecord) bad("file too short for a DAF (" + std::to_string(bytes_.size()) + " bytes)");
   if (std::memcmp(bytes_.data(), "DAF/SPK ", 8) != 0) bad("not a DAF/SPK file (expected 'DAF/SPK ' at byte 0)");
   std::string fmt(reinterpret_cast<const char*>(bytes_.data()) + 88, 8);
@@ -148,11 +148,11 @@ Eigen::Vector3d SpkKernel::relative_to_ssb_km(int body, double et) const {
         os << "SPK kernel " << path_ << " has no type-2 segment for body " << body;
       else
         os << "SPK kernel " << path_ << ": body " << body << " not covered at " << et_to_iso(et) << "; coverage" << cover.str();
-      throw ComputeError("spk_coverage", os.str());
+      throw ComputeError(ErrorCode::spk_coverage, os.str());
     }
     r += evaluate_km(*found, et);
     body = found->center;
-    if (++guard > 20) throw ComputeError("spk_chain", "SPK segment centres form a loop in " + path_);
+    if (++guard > 20) throw ComputeError(ErrorCode::spk_chain, "SPK segment centres form a loop in " + path_);
   }
   return r;
 }

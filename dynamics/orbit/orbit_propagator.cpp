@@ -35,10 +35,10 @@ StateGcrs Sgp4Orbit::state_gcrs(const Epoch& t) const {
 // ---------------------------------------------------------------- Kepler
 KeplerOrbit::KeplerOrbit(const Epoch& epoch, const StateGcrs& s, double mu) : epoch_(epoch), s0_(s), mu_(mu) {
   double r = s.r_m.norm();
-  if (!(r > 0.0)) throw InputError("invalid_value", "state", "position must be non-zero");
+  if (!(r > 0.0)) throw InputError(ErrorCode::invalid_value, "state", "position must be non-zero");
   double energy = 0.5 * s.v_mps.squaredNorm() - mu / r;
   if (!(energy < 0.0))
-    throw InputError("invalid_value", "state", "the state is not a bound (elliptic) orbit: specific energy " +
+    throw InputError(ErrorCode::invalid_value, "state", "the state is not a bound (elliptic) orbit: specific energy " +
                                                    std::to_string(energy) + " J/kg must be < 0");
   a_ = -mu / (2.0 * energy);
   n_ = std::sqrt(mu / (a_ * a_ * a_));

@@ -162,6 +162,20 @@ const char* sgp4_status_name(Sgp4Status s) {
   return "unknown";
 }
 
+ErrorCode sgp4_error_code(Sgp4Status s) {
+  switch (s) {
+    case Sgp4Status::mean_eccentricity: return ErrorCode::sgp4_mean_eccentricity;
+    case Sgp4Status::mean_motion: return ErrorCode::sgp4_mean_motion;
+    case Sgp4Status::perturbed_eccentricity: return ErrorCode::sgp4_perturbed_eccentricity;
+    case Sgp4Status::semi_latus_rectum: return ErrorCode::sgp4_semi_latus_rectum;
+    case Sgp4Status::suborbital_epoch: return ErrorCode::sgp4_suborbital_epoch;
+    case Sgp4Status::decayed: return ErrorCode::sgp4_decayed;
+    case Sgp4Status::time_out_of_range: return ErrorCode::sgp4_time_out_of_range;
+    case Sgp4Status::ok: break;
+  }
+  GLINT_CHECK(false, "sgp4_error_code: status " + std::to_string(int(s)) + " is not an error");
+}
+
 double gstime_1982_rad(double jd_ut1) {
   double tut1 = (jd_ut1 - 2451545.0) / 36525.0;
   double temp = -6.2e-6 * tut1 * tut1 * tut1 + 0.093104 * tut1 * tut1 + (876600.0 * 3600 + 8640184.812866) * tut1 +

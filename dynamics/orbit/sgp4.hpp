@@ -54,11 +54,14 @@ enum class Sgp4Status : int {
 
 const char* sgp4_status_name(Sgp4Status s);
 
+/// The public error code of a failed status ("sgp4_decayed"); ok is not an error.
+ErrorCode sgp4_error_code(Sgp4Status s);
+
 /// Thrown by Sgp4::propagate_or_throw: a valid element set that SGP4 cannot propagate to t.
 class Sgp4Error : public ComputeError {
  public:
   Sgp4Error(Sgp4Status status, double tsince_min, const std::string& message)
-      : ComputeError(std::string("sgp4_") + sgp4_status_name(status), message), status_(status), tsince_min_(tsince_min) {}
+      : ComputeError(sgp4_error_code(status), message), status_(status), tsince_min_(tsince_min) {}
   Sgp4Status status() const { return status_; }
   int code_number() const { return static_cast<int>(status_); }
   double tsince_min() const { return tsince_min_; }

@@ -31,7 +31,7 @@ std::string where_of(const LineCtx& c, int c0, int c1) {
 std::string field(const LineCtx& c, int c0, int c1) { return c.text.substr(c0 - 1, c1 - c0 + 1); }
 
 [[noreturn]] void fail(const LineCtx& c, int c0, int c1, const std::string& expected) {
-  throw InputError("invalid_tle", where_of(c, c0, c1), "expected " + expected + ", got '" + field(c, c0, c1) + "'");
+  throw InputError(ErrorCode::invalid_tle, where_of(c, c0, c1), "expected " + expected + ", got '" + field(c, c0, c1) + "'");
 }
 
 void expect_char(const LineCtx& c, int col, char ch, const std::string& what) {
@@ -128,7 +128,7 @@ std::string rstrip(const std::string& s) {
 void check_length_and_checksum(const LineCtx& c, const std::string& raw, bool verify) {
   if (c.text.size() != 69) {
     std::string w = where_of(c, 1, 69);
-    throw InputError("invalid_tle", w,
+    throw InputError(ErrorCode::invalid_tle, w,
                      "expected 69 columns, got " + std::to_string(raw.size()) +
                          (raw.size() < 69 ? " (line truncated)" : " (extra characters after column 69)"));
   }
@@ -136,7 +136,7 @@ void check_length_and_checksum(const LineCtx& c, const std::string& raw, bool ve
   if (!is_digit(cs)) fail(c, 69, 69, "checksum digit");
   int expected = tle_checksum(c.text);
   if (verify && cs - '0' != expected)
-    throw InputError("invalid_tle", where_of(c, 69, 69),
+    throw InputError(ErrorCode::invalid_tle, where_of(c, 69, 69),
                      "checksum mismatch: columns 1-68 sum to " + std::to_string(expected) + " (mod 10), line says " +
                          std::string(1, cs));
 }
@@ -162,7 +162,7 @@ int tle_checksum(const std::string& line) {
 
 Tle parse_tle(const std::vector<std::string>& lines, const TleParseOptions& opt) {
   if (lines.size() != 2 && lines.size() != 3)
-    throw InputError("invalid_tle", opt.source.empty() ? "tle" : opt.source,
+    throw InputError(ErrorCode::invalid_tle, opt.source.empty() ? "tle" : opt.source,
                      "expected 2 lines (line 1, line 2) or 3 lines (name, line 1, line 2), got " + std::to_string(lines.size()));
   Tle tle;
   size_t k = 0;
@@ -179,9 +179,9 @@ Tle parse_tle(const std::vector<std::string>& lines, const TleParseOptions& opt)
   LineCtx c1{l1, 1, file_line, opt.source};
   LineCtx c2{l2, 2, file_line + 1, opt.source};
   if (l1.empty() || l1[0] != '1')
-    throw InputError("invalid_tle", where_of(c1, 1, 1), "expected line 1 of an element set to start with '1', got '" + l1.substr(0, 1) + "'");
+    throw InputError(ErrorCode::invalid_tle, where_of(c1, 1, 1), "expected line 1 of an element set to start with '1', got '" + l1.substr(0, 1) + "'");
   if (l2.empty() || l2[0] != '2')
-    throw InputError("invalid_tle", where_of(c2, 1, 1), "expected line 2 of an element set to start with '2', got '" + l2.substr(0, 1) + "'");
+    throw InputError(ErrorCode::invalid_tle, where_of(c2, 1, 1), "expected line 2 of an element set to start with '2', got '" + l2.substr(0, 1) + "'");
   check_length_and_checksum(c1, l1, opt.verify_checksum);
   check_length_and_checksum(c2, l2, opt.verify_checksum);
   tle.line1 = l1;
@@ -234,7 +234,7 @@ Tle parse_tle(const std::vector<std::string>& lines, const TleParseOptions& opt)
   for (int col : {2, 8, 17, 26, 34, 43, 52}) expect_char(c2, col, ' ', "a blank");
   int cat2 = alpha5_catalog(c2, 3);
   if (cat2 != tle.catalog_number)
-    throw InputError("invalid_tle", where_of(c2, 3, 7),
+    throw InputError(ErrorCode::invalid_tle, where_of(c2, 3, 7),
                      "expected the catalogue number of line 1 (" + field(c1, 3, 7) + "), got '" + field(c2, 3, 7) + "'");
   tle.inclination_deg = fixed_field(c2, 9, 16, 12, "inclination [deg]");
   range_check(c2, 9, 16, tle.inclination_deg, 0.0, 180.0, false, "inclination [deg]");
@@ -322,7 +322,7 @@ std::vector<Tle> parse_tle_catalog(const std::string& text, const TleParseOption
     const std::string& raw = all[i];  // the prefix test uses the unstripped line ("1 " alone is a truncated line 1)
     if (raw.size() > 1 && raw[0] == '1' && raw[1] == ' ') {
       if (i + 1 >= all.size())
-        throw InputError("invalid_tle", (options.source.empty() ? "" : options.source + ": ") + "line " + std::to_string(i + 1),
+        throw InputError(ErrorCode::invalid_tle, (options.source.empty() ? "" : options.source + ": ") + "line " + std::to_string(i + 1),
                          "line 1 of an element set without its line 2 (input ends)");
       TleParseOptions o = options;
       std::vector<std::string> set;
@@ -337,7 +337,7 @@ std::vector<Tle> parse_tle_catalog(const std::string& text, const TleParseOption
       pending_name.clear();
       ++i;
     } else if (raw.size() > 1 && raw[0] == '2' && raw[1] == ' ') {
-      throw InputError("invalid_tle", (options.source.empty() ? "" : options.source + ": ") + "line " + std::to_string(i + 1),
+      throw InputError(ErrorCode::invalid_tle, (options.source.empty() ? "" : options.source + ": ") + "line " + std::to_string(i + 1),
                        "line 2 of an element set without a line 1 before it");
     } else {
       pending_name = l;  // a name line (0 prefix optional) applies to the next set

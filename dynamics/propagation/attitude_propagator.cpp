@@ -38,7 +38,7 @@ void DenseAttitudeTrajectory::append(double t0, double h, const double coeffs[7]
 
 AttitudeState DenseAttitudeTrajectory::at(double t) const {
   if (t_.empty() || t < t_.front() || t > span_s() * (1 + 1e-15) + 1e-12)
-    throw ComputeError("outside_span", "attitude requested outside the propagated span");
+    throw ComputeError(ErrorCode::outside_span, "attitude requested outside the propagated span");
   size_t i = static_cast<size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin());
   i = i == 0 ? 0 : i - 1;
   const double th = (t - t_[i]) / h_[i];
@@ -60,19 +60,19 @@ AttitudePropagator::AttitudePropagator(const RigidBody& body, std::vector<std::s
     : body_(body), torques_(std::move(torques)), diss_(std::move(dissipation)), cfg_(std::move(integrator)),
       env_(std::move(env)), start_(start) {
   if (cfg_.method != "dopri5" && cfg_.method != "rkf78")
-    throw InputError("invalid_value", "/attitude/integrator/method", "expected \"dopri5\" or \"rkf78\", found \"" + cfg_.method + "\"");
+    throw InputError(ErrorCode::invalid_value, "/attitude/integrator/method", "expected \"dopri5\" or \"rkf78\", found \"" + cfg_.method + "\"");
   if (!(cfg_.abs_tol > 0) || !(cfg_.rel_tol > 0))
-    throw InputError("invalid_value", "/attitude/integrator", "tolerances must be positive");
-  if (!torques_.empty() && !env_) throw InputError("invalid_value", "/attitude/torques", "torques need an orbit environment");
+    throw InputError(ErrorCode::invalid_value, "/attitude/integrator", "tolerances must be positive");
+  if (!torques_.empty() && !env_) throw InputError(ErrorCode::invalid_value, "/attitude/torques", "torques need an orbit environment");
   if (diss_.slug) {
     if (!(diss_.slug->inertia_kgm2 > 0) || !(diss_.slug->damping_kgm2ps >= 0))
-      throw InputError("invalid_value", "/attitude/dissipation/slug", "slug needs inertia_kgm2 > 0 and damping_kgm2ps >= 0");
+      throw InputError(ErrorCode::invalid_value, "/attitude/dissipation/slug", "slug needs inertia_kgm2 > 0 and damping_kgm2ps >= 0");
     slug_at_ = dim_;
     dim_ += 3;
   }
   if (diss_.kane) {
     if (!(diss_.kane->inertia_kgm2 > 0) || !(diss_.kane->damping_kgm2ps >= 0))
-      throw InputError("invalid_value", "/attitude/dissipation/kane_damper", "damper needs inertia_kgm2 > 0 and damping_kgm2ps >= 0");
+      throw InputError(ErrorCode::invalid_value, "/attitude/dissipation/kane_damper", "damper needs inertia_kgm2 > 0 and damping_kgm2ps >= 0");
     kane_at_ = dim_;
     dim_ += 3;
   }
@@ -151,7 +151,7 @@ double AttitudePropagator::total_kinetic_energy(const PropagatorState& x) const 
 void AttitudePropagator::run(const PropagatorState& x0_in, double t_end, const std::vector<double>& samples,
                              const std::function<void(double, const PropagatorState&)>& on_sample,
                              DenseAttitudeTrajectory* dense, const std::function<void(double)>& progress) {
-  if (!(t_end >= 0)) throw InputError("invalid_value", "/time/duration_s", "propagation span must be >= 0");
+  if (!(t_end >= 0)) throw InputError(ErrorCode::invalid_value, "/time/duration_s", "propagation span must be >= 0");
   PropagatorState x0s = x0_in;
   if (diss_.kane && !diss_.kane->omega0_B_radps) x0s.omega_d_B = x0s.omega_B;
   if (diss_.kane && diss_.kane->omega0_B_radps) x0s.omega_d_B = *diss_.kane->omega0_B_radps;
@@ -218,7 +218,7 @@ void AttitudePropagator::run(const PropagatorState& x0_in, double t_end, const s
       if (progress) progress(t);
     }
   } else {
-    if (dense) throw InputError("invalid_value", "/attitude/integrator/method", "dense output needs \"dopri5\"");
+    if (dense) throw InputError(ErrorCode::invalid_value, "/attitude/integrator/method", "dense output needs \"dopri5\"");
     using Stepper = ode::controlled_runge_kutta<ode::runge_kutta_fehlberg78<Vec>>;
     Stepper stepper(Stepper::error_checker_type(cfg_.abs_tol, cfg_.rel_tol));
     while (t < t_end) {

@@ -30,18 +30,18 @@ struct NamedSite {
 std::vector<NamedSite> read_sites(const std::string& assets_dir) {
   const std::string path = assets_dir + "/sites.json";
   std::ifstream f(path);
-  if (!f) throw InputError("file_not_found", path, "cannot open the site list");
+  if (!f) throw InputError(ErrorCode::file_not_found, path, "cannot open the site list");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(f);
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError("invalid_json", path, e.what());
+    throw InputError(ErrorCode::invalid_json, path, e.what());
   }
   JsonReader root(j, "");
   root.get_string("about");
   const auto& arr = root.raw("sites");
   root.finish();
-  if (!arr.is_array()) throw InputError("invalid_value", path + "#/sites", "expected an array of sites");
+  if (!arr.is_array()) throw InputError(ErrorCode::invalid_value, path + "#/sites", "expected an array of sites");
   std::vector<NamedSite> out;
   for (size_t i = 0; i < arr.size(); ++i) {
     const std::string ptr = "/sites/" + std::to_string(i);
@@ -64,7 +64,7 @@ std::vector<NamedSite> read_sites(const std::string& assets_dir) {
 
 Site Site::from_degrees(const std::string& name, double lat_deg, double lon_deg, double alt_m, const std::string& where) {
   auto bad = [&](const std::string& what, double v) {
-    throw InputError("out_of_range", where, what + ", got " + std::to_string(v));
+    throw InputError(ErrorCode::out_of_range, where, what + ", got " + std::to_string(v));
   };
   if (!std::isfinite(lat_deg) || lat_deg < -90.0 || lat_deg > 90.0) bad("latitude must be in [-90, 90] deg", lat_deg);
   if (!std::isfinite(lon_deg) || lon_deg < -180.0 || lon_deg >= 360.0) bad("longitude must be in [-180, 360) deg", lon_deg);
@@ -99,7 +99,7 @@ Site find_site(const std::string& assets_dir, const std::string& name) {
       if (lower(a) == key) return ns.site;
     known += (known.empty() ? "" : ", ") + ns.site.name;
   }
-  throw InputError("unknown_site", "site", "no site named '" + name + "'; known sites: " + known +
+  throw InputError(ErrorCode::unknown_site, "site", "no site named '" + name + "'; known sites: " + known +
                                                " (or give --lat-deg, --lon-deg, --alt-m)");
 }
 

@@ -14,7 +14,7 @@ constexpr std::int64_t kMjdJ2000Day = 51544;  // MJD of 2000-01-01T00:00
 double delta_at(int y, int m, int d, double fd, const std::string& where) {
   double dat = 0.0;
   int status = eraDat(y, m, d, fd, &dat);
-  if (status < 0) throw InputError("invalid_date", where, "date outside the leap-second table (ERFA eraDat status " + std::to_string(status) + ")");
+  if (status < 0) throw InputError(ErrorCode::invalid_date, where, "date outside the leap-second table (ERFA eraDat status " + std::to_string(status) + ")");
   return dat;
 }
 }  // namespace
@@ -45,11 +45,11 @@ Epoch Epoch::from_utc(int year, int month, int day, int hour, int minute, std::i
                       double fraction_of_second) {
   double djm0 = 0.0, djm = 0.0;
   if (eraCal2jd(year, month, day, &djm0, &djm) != 0)
-    throw InputError("invalid_date", "", "no such calendar date " + std::to_string(year) + "-" + std::to_string(month) + "-" + std::to_string(day));
-  if (hour < 0 || hour > 23) throw InputError("invalid_date", "", "hour must be 0-23, got " + std::to_string(hour));
-  if (minute < 0 || minute > 59) throw InputError("invalid_date", "", "minute must be 0-59, got " + std::to_string(minute));
+    throw InputError(ErrorCode::invalid_date, "", "no such calendar date " + std::to_string(year) + "-" + std::to_string(month) + "-" + std::to_string(day));
+  if (hour < 0 || hour > 23) throw InputError(ErrorCode::invalid_date, "", "hour must be 0-23, got " + std::to_string(hour));
+  if (minute < 0 || minute > 59) throw InputError(ErrorCode::invalid_date, "", "minute must be 0-59, got " + std::to_string(minute));
   if (fraction_of_second < 0.0 || fraction_of_second >= 1.0)
-    throw InputError("invalid_date", "", "fraction of second must be in [0, 1)");
+    throw InputError(ErrorCode::invalid_date, "", "fraction of second must be in [0, 1)");
   double dat = delta_at(year, month, day, 0.0, "");
   int max_second = 59;
   if (hour == 23 && minute == 59) {
@@ -60,7 +60,7 @@ Epoch Epoch::from_utc(int year, int month, int day, int hour, int minute, std::i
     if (dat_next - dat >= 0.5) max_second = 60;
   }
   if (whole_second < 0 || whole_second > max_second)
-    throw InputError("invalid_date", "", "second must be 0-" + std::to_string(max_second) + " at this time, got " + std::to_string(whole_second));
+    throw InputError(ErrorCode::invalid_date, "", "second must be 0-" + std::to_string(max_second) + " at this time, got " + std::to_string(whole_second));
   if (year < 1972) {
     // Before 1972 ΔAT drifts within the day: evaluate at the time of day.
     double fd = (hour * 3600.0 + minute * 60.0 + whole_second + fraction_of_second) / kSecondsPerDay;
@@ -83,14 +83,14 @@ std::pair<double, double> Epoch::utc_jd() const {
   auto [tt1, tt2] = tt_jd();
   double tai1, tai2, utc1, utc2;
   eraTttai(tt1, tt2, &tai1, &tai2);
-  if (eraTaiutc(tai1, tai2, &utc1, &utc2) < 0) throw ComputeError("time_conversion", "TAI to UTC failed");
+  if (eraTaiutc(tai1, tai2, &utc1, &utc2) < 0) throw ComputeError(ErrorCode::time_conversion, "TAI to UTC failed");
   return {utc1, utc2};
 }
 
 double Epoch::tai_minus_utc_s() const {
   auto [u1, u2] = utc_jd();
   int y, m, d; double fd;
-  if (eraJd2cal(u1, u2, &y, &m, &d, &fd) != 0) throw ComputeError("time_conversion", "bad UTC date");
+  if (eraJd2cal(u1, u2, &y, &m, &d, &fd) != 0) throw ComputeError(ErrorCode::time_conversion, "bad UTC date");
   double dat = 0.0;
   eraDat(y, m, d, fd, &dat);
   return dat;

@@ -17,7 +17,7 @@ class Epoch {
   /// Two-part TT Julian date (ERFA convention; any split).
   static Epoch from_tt_jd(double jd1, double jd2);
   /// Calendar UTC (leap seconds from ERFA; second may be in [60, 61) on a leap-second day).
-  /// Throws InputError("invalid_date") for an impossible date.
+  /// Throws InputError(ErrorCode::invalid_date) for an impossible date.
   static Epoch from_utc(int year, int month, int day, int hour, int minute, std::int64_t whole_second,
                         double fraction_of_second = 0.0);
 
@@ -52,7 +52,7 @@ inline constexpr double kJ2000_jd = 2451545.0;
 inline constexpr double kSecondsPerDay = 86400.0;
 
 /// Parses strict ISO-8601 UTC: YYYY-MM-DDTHH:MM:SS[.fff…]Z (the trailing Z is required;
-/// "+00:00" is accepted too). Throws InputError("invalid_date", where, …) naming what is wrong.
+/// "+00:00" is accepted too). Throws InputError(ErrorCode::invalid_date, where, …) naming what is wrong.
 Epoch parse_iso8601_utc(const std::string& text, const std::string& where = "");
 /// Formats as YYYY-MM-DDTHH:MM:SS.fffZ with `decimals` fractional digits (0–9).
 std::string format_iso8601_utc(const Epoch& epoch, int decimals = 3);

@@ -13,7 +13,7 @@ namespace {
 constexpr const char* kForm = "expected an ISO-8601 UTC time like 2019-12-06T02:42:00.250Z";
 
 [[noreturn]] void bad(const std::string& where, const std::string& text, const std::string& why) {
-  throw InputError("invalid_date", where, why + " in \"" + text + "\"; " + kForm);
+  throw InputError(ErrorCode::invalid_date, where, why + " in \"" + text + "\"; " + kForm);
 }
 
 int digits(const std::string& t, size_t pos, size_t n, const std::string& where) {
@@ -73,7 +73,7 @@ std::string format_iso8601_utc(const Epoch& epoch, int decimals) {
   auto [u1, u2] = epoch.utc_jd();
   int y, m, d, ihmsf[4];
   if (eraD2dtf("UTC", decimals, u1, u2, &y, &m, &d, ihmsf) < 0)
-    throw ComputeError("time_conversion", "cannot format epoch as UTC");
+    throw ComputeError(ErrorCode::time_conversion, "cannot format epoch as UTC");
   char buf[64];
   if (decimals == 0)
     std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02dZ", y, m, d, ihmsf[0], ihmsf[1], ihmsf[2]);

@@ -20,7 +20,7 @@ TimeScale parse_time_scale(const std::string& n, const std::string& where) {
   if (n == "tt") return TimeScale::tt;
   if (n == "tdb") return TimeScale::tdb;
   if (n == "ut1") return TimeScale::ut1;
-  throw InputError("invalid_value", where, "expected a time scale utc|tai|tt|tdb|ut1, got '" + n + "'");
+  throw InputError(ErrorCode::invalid_value, where, "expected a time scale utc|tai|tt|tdb|ut1, got '" + n + "'");
 }
 
 const char* time_scale_name(TimeScale s) {
@@ -37,12 +37,12 @@ const char* time_scale_name(TimeScale s) {
 EopTable::EopTable(std::vector<EopRecord> r) : records_(std::move(r)) {
   for (size_t i = 1; i < records_.size(); ++i)
     if (!(records_[i].mjd_utc > records_[i - 1].mjd_utc))
-      throw InputError("invalid_eop", "record " + std::to_string(i + 1), "EOP records must be sorted by strictly increasing MJD");
+      throw InputError(ErrorCode::invalid_file, "record " + std::to_string(i + 1), "EOP records must be sorted by strictly increasing MJD");
 }
 
 EopTable EopTable::from_file(const std::string& path) {
   std::ifstream f(path);
-  if (!f) throw InputError("file_not_found", path, "cannot open the EOP table");
+  if (!f) throw InputError(ErrorCode::file_not_found, path, "cannot open the EOP table");
   std::vector<EopRecord> recs;
   std::string line;
   int n = 0;
@@ -54,12 +54,12 @@ EopTable EopTable::from_file(const std::string& path) {
     EopRecord r;
     if (!(is >> r.mjd_utc)) continue;
     if (!(is >> r.ut1_minus_utc_s))
-      throw InputError("invalid_eop", path + ":" + std::to_string(n), "expected `mjd ut1_minus_utc_s [xp_arcsec yp_arcsec]`");
+      throw InputError(ErrorCode::invalid_file, path + ":" + std::to_string(n), "expected `mjd ut1_minus_utc_s [xp_arcsec yp_arcsec]`");
     if (std::fabs(r.ut1_minus_utc_s) > 1.0)
-      throw InputError("invalid_eop", path + ":" + std::to_string(n), "UT1 − UTC must be within ±1 s (it is kept so by leap seconds)");
+      throw InputError(ErrorCode::invalid_file, path + ":" + std::to_string(n), "UT1 − UTC must be within ±1 s (it is kept so by leap seconds)");
     double xp = 0, yp = 0;
     if (is >> xp) {
-      if (!(is >> yp)) throw InputError("invalid_eop", path + ":" + std::to_string(n), "polar motion needs both xp and yp [arcsec]");
+      if (!(is >> yp)) throw InputError(ErrorCode::invalid_file, path + ":" + std::to_string(n), "polar motion needs both xp and yp [arcsec]");
     }
     r.xp_rad = xp * kArcsecToRad;
     r.yp_rad = yp * kArcsecToRad;
@@ -73,7 +73,7 @@ EopRecord EopTable::at(const Epoch& t) const {
   auto [u1, u2] = t.utc_jd();
   double mjd = (u1 - 2400000.5) + u2;
   if (mjd < records_.front().mjd_utc || mjd > records_.back().mjd_utc)
-    throw InputError("out_of_range", "eop", "epoch MJD " + std::to_string(mjd) + " outside the EOP table [" +
+    throw InputError(ErrorCode::out_of_range, "eop", "epoch MJD " + std::to_string(mjd) + " outside the EOP table [" +
                                                 std::to_string(records_.front().mjd_utc) + ", " +
                                                 std::to_string(records_.back().mjd_utc) + "]");
   auto it = std::upper_bound(records_.begin(), records_.end(), mjd, [](double m, const EopRecord& r) { return m < r.mjd_utc; });
@@ -121,7 +121,7 @@ std::pair<double, double> to_jd(const Epoch& t, TimeScale scale, double dut1) {
     case TimeScale::ut1: {
       auto [u1, u2] = t.utc_jd();
       double a, b;
-      if (eraUtcut1(u1, u2, dut1, &a, &b) < 0) throw ComputeError("time_conversion", "UTC to UT1 failed");
+      if (eraUtcut1(u1, u2, dut1, &a, &b) < 0) throw ComputeError(ErrorCode::time_conversion, "UTC to UT1 failed");
       return {a, b};
     }
   }
@@ -140,13 +140,13 @@ Epoch from_jd(double jd1, double jd2, TimeScale scale, double dut1) {
     }
     case TimeScale::utc: {
       double a1, a2;
-      if (eraUtctai(jd1, jd2, &a1, &a2) < 0) throw InputError("invalid_date", "", "UTC Julian date outside ERFA's range");
+      if (eraUtctai(jd1, jd2, &a1, &a2) < 0) throw InputError(ErrorCode::invalid_date, "", "UTC Julian date outside ERFA's range");
       eraTaitt(a1, a2, &tt1, &tt2);
       break;
     }
     case TimeScale::ut1: {
       double u1, u2, a1, a2;
-      if (eraUt1utc(jd1, jd2, dut1, &u1, &u2) < 0) throw InputError("invalid_date", "", "UT1 Julian date outside ERFA's range");
+      if (eraUt1utc(jd1, jd2, dut1, &u1, &u2) < 0) throw InputError(ErrorCode::invalid_date, "", "UT1 Julian date outside ERFA's range");
       eraUtctai(u1, u2, &a1, &a2);
       eraTaitt(a1, a2, &tt1, &tt2);
       break;

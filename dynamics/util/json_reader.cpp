@@ -39,15 +39,15 @@ std::string Range::describe() const {
 
 void require_object(const nlohmann::json& value, const std::string& pointer) {
   if (!value.is_object())
-    throw InputError("wrong_type", pointer.empty() ? "/" : pointer, "expected an object, found " + json_excerpt(value));
+    throw InputError(ErrorCode::wrong_type, pointer.empty() ? "/" : pointer, "expected an object, found " + json_excerpt(value));
 }
 
 double checked_number(const nlohmann::json& v, const std::string& pointer, Range range) {
-  if (!v.is_number()) throw InputError("wrong_type", pointer, "expected a number, found " + json_excerpt(v));
+  if (!v.is_number()) throw InputError(ErrorCode::wrong_type, pointer, "expected a number, found " + json_excerpt(v));
   double d = v.get<double>();
-  if (!std::isfinite(d)) throw InputError("out_of_range", pointer, "expected a finite number");
+  if (!std::isfinite(d)) throw InputError(ErrorCode::out_of_range, pointer, "expected a finite number");
   if (!range.contains(d))
-    throw InputError("out_of_range", pointer, "expected a number " + range.describe() + ", found " + json_excerpt(v));
+    throw InputError(ErrorCode::out_of_range, pointer, "expected a number " + range.describe() + ", found " + json_excerpt(v));
   return d;
 }
 
@@ -55,13 +55,13 @@ JsonReader::JsonReader(const nlohmann::json& object, std::string pointer) : obj_
   require_object(obj_, pointer_);
 }
 
-void JsonReader::fail(const std::string& key, const std::string& code, const std::string& message) const {
+void JsonReader::fail(const std::string& key, ErrorCode code, const std::string& message) const {
   throw InputError(code, key.empty() ? pointer_ : at(key), message);
 }
 
 const nlohmann::json& JsonReader::need(const std::string& key) {
   auto it = obj_.find(key);
-  if (it == obj_.end()) fail(key, "missing_field", "required field is missing");
+  if (it == obj_.end()) fail(key, ErrorCode::missing_field, "required field is missing");
   used_.insert(key);
   return *it;
 }
@@ -70,7 +70,7 @@ const nlohmann::json& JsonReader::raw(const std::string& key) { return need(key)
 
 std::string JsonReader::get_string(const std::string& key) {
   const auto& v = need(key);
-  if (!v.is_string()) fail(key, "wrong_type", "expected a string, found " + json_excerpt(v));
+  if (!v.is_string()) fail(key, ErrorCode::wrong_type, "expected a string, found " + json_excerpt(v));
   return v.get<std::string>();
 }
 
@@ -85,7 +85,7 @@ std::string JsonReader::get_enum(const std::string& key, const std::vector<std::
     if (a == s) return s;
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
-  fail(key, "invalid_value", "expected one of " + list + ", found \"" + s + "\"");
+  fail(key, ErrorCode::invalid_value, "expected one of " + list + ", found \"" + s + "\"");
 }
 
 std::optional<std::string> JsonReader::opt_enum(const std::string& key, const std::vector<std::string>& allowed) {
@@ -107,10 +107,10 @@ double JsonReader::get_number_or(const std::string& key, double fallback, Range 
 std::int64_t JsonReader::get_int(const std::string& key, std::int64_t min, std::int64_t max) {
   const auto& v = need(key);
   if (!v.is_number_integer())
-    fail(key, "wrong_type", "expected an integer, found " + json_excerpt(v));
+    fail(key, ErrorCode::wrong_type, "expected an integer, found " + json_excerpt(v));
   std::int64_t i = v.is_number_unsigned() ? static_cast<std::int64_t>(std::min<std::uint64_t>(v.get<std::uint64_t>(), INT64_MAX)) : v.get<std::int64_t>();
   if (i < min || i > max)
-    fail(key, "out_of_range", "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], found " + json_excerpt(v));
+    fail(key, ErrorCode::out_of_range, "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], found " + json_excerpt(v));
   return i;
 }
 
@@ -122,14 +122,14 @@ std::optional<std::int64_t> JsonReader::opt_int(const std::string& key, std::int
 bool JsonReader::get_bool_or(const std::string& key, bool fallback) {
   if (!has(key)) return fallback;
   const auto& v = need(key);
-  if (!v.is_boolean()) fail(key, "wrong_type", "expected true or false, found " + json_excerpt(v));
+  if (!v.is_boolean()) fail(key, ErrorCode::wrong_type, "expected true or false, found " + json_excerpt(v));
   return v.get<bool>();
 }
 
 std::vector<double> JsonReader::get_numbers(const std::string& key, size_t count, Range range) {
   const auto& v = need(key);
   if (!v.is_array() || (count && v.size() != count))
-    fail(key, "wrong_type", "expected an array of " + (count ? std::to_string(count) + " " : std::string()) + "numbers, found " + json_excerpt(v));
+    fail(key, ErrorCode::wrong_type, "expected an array of " + (count ? std::to_string(count) + " " : std::string()) + "numbers, found " + json_excerpt(v));
   std::vector<double> out;
   for (size_t i = 0; i < v.size(); ++i) out.push_back(checked_number(v[i], at(key) + "/" + std::to_string(i), range));
   return out;
@@ -142,12 +142,12 @@ std::optional<std::vector<double>> JsonReader::opt_numbers(const std::string& ke
 
 std::vector<std::string> JsonReader::get_strings(const std::string& key, size_t min_count) {
   const auto& v = need(key);
-  if (!v.is_array()) fail(key, "wrong_type", "expected an array of strings, found " + json_excerpt(v));
-  if (v.size() < min_count) fail(key, "out_of_range", "expected at least " + std::to_string(min_count) + " entries, found " + std::to_string(v.size()));
+  if (!v.is_array()) fail(key, ErrorCode::wrong_type, "expected an array of strings, found " + json_excerpt(v));
+  if (v.size() < min_count) fail(key, ErrorCode::out_of_range, "expected at least " + std::to_string(min_count) + " entries, found " + std::to_string(v.size()));
   std::vector<std::string> out;
   for (size_t i = 0; i < v.size(); ++i) {
     if (!v[i].is_string())
-      throw InputError("wrong_type", at(key) + "/" + std::to_string(i), "expected a string, found " + json_excerpt(v[i]));
+      throw InputError(ErrorCode::wrong_type, at(key) + "/" + std::to_string(i), "expected a string, found " + json_excerpt(v[i]));
     out.push_back(v[i].get<std::string>());
   }
   return out;
@@ -166,18 +166,18 @@ std::string JsonReader::one_of(const std::vector<std::string>& keys) {
   for (const auto& k : keys) {
     list += (list.empty() ? "\"" : ", \"") + k + "\"";
     if (has(k)) {
-      if (!found.empty()) fail(k, "conflicting_fields", "give only one of " + list + "... (both \"" + found + "\" and \"" + k + "\" are present)");
+      if (!found.empty()) fail(k, ErrorCode::conflicting_fields, "give only one of " + list + "... (both \"" + found + "\" and \"" + k + "\" are present)");
       found = k;
     }
   }
-  if (found.empty()) fail("", "missing_field", "expected exactly one of " + list);
+  if (found.empty()) fail("", ErrorCode::missing_field, "expected exactly one of " + list);
   return found;
 }
 
 void JsonReader::finish() const {
   for (auto it = obj_.begin(); it != obj_.end(); ++it) {
     if (!used_.count(it.key()))
-      throw InputError("unknown_field", at(it.key()), "unknown field (not part of the schema; check its spelling)");
+      throw InputError(ErrorCode::unknown_field, at(it.key()), "unknown field (not part of the schema; check its spelling)");
   }
 }
 

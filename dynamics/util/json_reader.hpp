@@ -59,7 +59,7 @@ class JsonReader {
   /// Throws on any key not consumed.
   void finish() const;
 
-  [[noreturn]] void fail(const std::string& key, const std::string& code, const std::string& message) const;
+  [[noreturn]] void fail(const std::string& key, ErrorCode code, const std::string& message) const;
 
  private:
   const nlohmann::json& need(const std::string& key);

@@ -39,17 +39,17 @@ void write_exr(const std::string& path, int width, int height, const std::vector
   try {
     ok = cv::imwrite(path, m, {cv::IMWRITE_EXR_TYPE, cv::IMWRITE_EXR_TYPE_FLOAT});
   } catch (const cv::Exception& e) {
-    throw ComputeError("image_write", "cannot write " + path + ": " + e.what());
+    throw ComputeError(ErrorCode::io_error, "cannot write " + path + ": " + e.what());
   }
-  if (!ok) throw ComputeError("image_write", "cannot write " + path);
+  if (!ok) throw ComputeError(ErrorCode::io_error, "cannot write " + path);
 }
 
 std::vector<float> read_exr(const std::string& path, int& width, int& height) {
   enable_exr();
-  if (!std::filesystem::exists(path)) throw InputError("file_not_found", path, "image file does not exist");
+  if (!std::filesystem::exists(path)) throw InputError(ErrorCode::file_not_found, path, "image file does not exist");
   cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
   if (m.empty() || m.type() != CV_32FC1)
-    throw InputError("invalid_image", path, "expected a single-channel float EXR");
+    throw InputError(ErrorCode::invalid_file, path, "expected a single-channel float EXR");
   width = m.cols;
   height = m.rows;
   std::vector<float> out(static_cast<size_t>(width) * height);
@@ -109,7 +109,7 @@ std::vector<std::string> write_frame(const std::string& path, const FrameImages&
   if ((ext == ".exr" || ext == ".png") && !p.parent_path().empty()) {
     std::error_code ec;
     fs::create_directories(p.parent_path(), ec);
-    if (ec) throw ComputeError("image_write", "cannot create folder " + p.parent_path().string() + ": " + ec.message());
+    if (ec) throw ComputeError(ErrorCode::io_error, "cannot create folder " + p.parent_path().string() + ": " + ec.message());
   }
   if (ext == ".exr") {
     for (size_t b = 0; b < f.bands.size(); ++b) {
@@ -136,13 +136,13 @@ std::vector<std::string> write_frame(const std::string& path, const FrameImages&
     try {
       ok = cv::imwrite(path, m);
     } catch (const cv::Exception& e) {
-      throw ComputeError("image_write", "cannot write " + path + ": " + e.what());
+      throw ComputeError(ErrorCode::io_error, "cannot write " + path + ": " + e.what());
     }
-    if (!ok) throw ComputeError("image_write", "cannot write " + path);
+    if (!ok) throw ComputeError(ErrorCode::io_error, "cannot write " + path);
     written.push_back(path);
     return written;
   }
-  throw InputError("invalid_value", "--out", "image file must end in .exr or .png, got '" + path + "'");
+  throw InputError(ErrorCode::invalid_value, "--out", "image file must end in .exr or .png, got '" + path + "'");
 }
 
 }  // namespace glint::render

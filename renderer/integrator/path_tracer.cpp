@@ -109,33 +109,33 @@ inline bool occluded(RTCScene scene, const Vec3& o, const Vec3& d) {
 }  // namespace
 
 void validate_render_settings(const RenderSettings& s) {
-  if (s.bands.empty()) throw InputError("invalid_value", "bands", "expected at least one band");
+  if (s.bands.empty()) throw InputError(ErrorCode::invalid_value, "bands", "expected at least one band");
   if (s.bands.size() > static_cast<size_t>(kMaxBands))
-    throw InputError("invalid_value", "bands", "at most " + std::to_string(kMaxBands) + " bands");
+    throw InputError(ErrorCode::invalid_value, "bands", "at most " + std::to_string(kMaxBands) + " bands");
   std::set<std::string> seen;
   for (const auto& b : s.bands) {
     if (band_index(b) < 0) {
       std::string known;
       for (const auto& n : known_band_names()) known += (known.empty() ? "" : ", ") + n;
-      throw InputError("unknown_band", "bands", "unknown band '" + b + "' (known: " + known + ")");
+      throw InputError(ErrorCode::unknown_band, "bands", "unknown band '" + b + "' (known: " + known + ")");
     }
-    if (!seen.insert(b).second) throw InputError("invalid_value", "bands", "band '" + b + "' given twice");
+    if (!seen.insert(b).second) throw InputError(ErrorCode::invalid_value, "bands", "band '" + b + "' given twice");
   }
   if (s.spp < 2 || s.spp % 2 != 0)
-    throw InputError("invalid_value", "spp", "expected an even integer ≥ 2 (samples alternate between two "
+    throw InputError(ErrorCode::invalid_value, "spp", "expected an even integer ≥ 2 (samples alternate between two "
                                              "independent sequences for the 1σ estimate), got " + std::to_string(s.spp));
   if (!std::isfinite(s.target_rel_noise) || s.target_rel_noise < 0.0)
-    throw InputError("invalid_value", "target_rel_noise", "expected a finite number ≥ 0 (0 = fixed spp)");
+    throw InputError(ErrorCode::invalid_value, "target_rel_noise", "expected a finite number ≥ 0 (0 = fixed spp)");
   if (s.target_rel_noise > 0.0 && s.max_spp < s.spp)
-    throw InputError("invalid_value", "max_spp", "expected ≥ spp (" + std::to_string(s.spp) + "), got " +
+    throw InputError(ErrorCode::invalid_value, "max_spp", "expected ≥ spp (" + std::to_string(s.spp) + "), got " +
                                                      std::to_string(s.max_spp));
-  if (s.max_depth < 1) throw InputError("invalid_value", "max_depth", "expected an integer ≥ 1, got " +
+  if (s.max_depth < 1) throw InputError(ErrorCode::invalid_value, "max_depth", "expected an integer ≥ 1, got " +
                                                                            std::to_string(s.max_depth));
   if (s.resolution < 1 || s.resolution > 16384)
-    throw InputError("invalid_value", "resolution", "expected an integer in [1, 16384], got " +
+    throw InputError(ErrorCode::invalid_value, "resolution", "expected an integer in [1, 16384], got " +
                                                         std::to_string(s.resolution));
   if (!(s.earth_albedo >= 0.0 && s.earth_albedo <= 1.0))
-    throw InputError("invalid_value", "earth_albedo", "expected a number in [0, 1]");
+    throw InputError(ErrorCode::invalid_value, "earth_albedo", "expected a number in [0, 1]");
 }
 
 PathTracer::PathTracer(const Model& model, const MaterialLibrary& library, const RenderSettings& settings)
@@ -161,7 +161,7 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, std:
   const auto t_start = std::chrono::steady_clock::now();
   auto unit = [](const Vec3& v, const char* where) {
     const double n = v.norm();
-    if (!std::isfinite(n) || n < 1e-12) throw InputError("invalid_value", where, "expected a non-zero finite direction");
+    if (!std::isfinite(n) || n < 1e-12) throw InputError(ErrorCode::invalid_value, where, "expected a non-zero finite direction");
     return Vec3(v / n);
   };
   const Vec3 sun_dir = unit(view.sun_dir_body, "view.sun_dir_body");
@@ -174,10 +174,10 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, std:
                    1.0 / (kPi * std::pow(std::sin(kSunAngularRadiusRad), 2)), std::nullopt,
                    2e-5 * std::max(1.0, cam.pixel_m * std::max(cam.width, cam.height)), settings_.max_depth};
   if (settings_.earthshine) {
-    if (!view.earth) throw InputError("missing_value", "view.earth", "earthshine is on but no Earth geometry was given");
+    if (!view.earth) throw InputError(ErrorCode::missing_field, "view.earth", "earthshine is on but no Earth geometry was given");
     const EarthshineGeometry& e = *view.earth;
     if (!(e.earth_radius_m > 0.0) || !(e.earth_distance_m > e.earth_radius_m))
-      throw InputError("invalid_value", "view.earth.earth_distance_m", "must exceed the Earth radius");
+      throw InputError(ErrorCode::invalid_value, "view.earth.earth_distance_m", "must exceed the Earth radius");
     const double ratio = e.earth_radius_m / e.earth_distance_m;
     const Vec3 ed = unit(e.earth_dir_body, "view.earth.earth_dir_body");
     EarthLight el;

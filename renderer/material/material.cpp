@@ -23,7 +23,7 @@ Spectrum read_band_value(JsonReader& r, const std::string& key) {
   const std::string ptr = r.at(key);
   if (v.is_number()) return Spectrum(static_cast<float>(checked_number(v, ptr, Range::closed(0, 1))));
   if (!v.is_object())
-    throw InputError("invalid_type", ptr, "expected a number in [0, 1] or an object with one value per band, got " +
+    throw InputError(ErrorCode::wrong_type, ptr, "expected a number in [0, 1] or an object with one value per band, got " +
                                               json_excerpt(v));
   JsonReader bands(v, ptr);
   Spectrum s;
@@ -60,19 +60,19 @@ Material Material::ashikhmin_shirley(std::string name, double rd, double rs, dou
 
 Material MaterialLibrary::load_file(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw InputError("file_not_found", path, "cannot open material file");
+  if (!in) throw InputError(ErrorCode::file_not_found, path, "cannot open material file");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError("invalid_json", path, std::string("not valid JSON: ") + e.what());
+    throw InputError(ErrorCode::invalid_json, path, std::string("not valid JSON: ") + e.what());
   }
   require_object(j, path + "#");
   JsonReader r(j, path + "#");
   Material m;
   m.name = r.get_string("name");
   const std::string stem = std::filesystem::path(path).stem().string();
-  if (m.name != stem) r.fail("name", "invalid_value", "must equal the file name '" + stem + "', got '" + m.name + "'");
+  if (m.name != stem) r.fail("name", ErrorCode::invalid_value, "must equal the file name '" + stem + "', got '" + m.name + "'");
   const std::string model = r.get_enum("model", {"lambert", "ashikhmin_shirley"});
   if (model == "lambert") {
     m.kind = Material::Kind::lambert;
@@ -101,7 +101,7 @@ Material MaterialLibrary::load_file(const std::string& path) {
 
 MaterialLibrary MaterialLibrary::load_directory(const std::string& dir) {
   namespace fs = std::filesystem;
-  if (!fs::is_directory(dir)) throw InputError("file_not_found", dir, "material folder does not exist");
+  if (!fs::is_directory(dir)) throw InputError(ErrorCode::file_not_found, dir, "material folder does not exist");
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().extension() == ".json") files.push_back(e.path());
@@ -121,7 +121,7 @@ const Material& MaterialLibrary::get(const std::string& name, const std::string&
   if (it == by_name_.end()) {
     std::string known;
     for (const auto& [n, _] : by_name_) known += (known.empty() ? "" : ", ") + n;
-    throw InputError("unknown_material", where, "unknown material '" + name + "' (known: " + known + ")");
+    throw InputError(ErrorCode::unknown_material, where, "unknown material '" + name + "' (known: " + known + ")");
   }
   return it->second;
 }

@@ -41,7 +41,7 @@ Pose place(const Model& model, const JointAngles& q) {
 
 void check_count(const Model& model, const JointAngles& q) {
   if (q.size() != model.joints.size())
-    throw InputError("invalid_value", "joint angles",
+    throw InputError(ErrorCode::invalid_value, "joint angles",
                      "model '" + model.name + "' has " + std::to_string(model.joints.size()) + " joints, " +
                          std::to_string(q.size()) + " angles given");
 }
@@ -51,7 +51,7 @@ void check_limits(const Model& model, const JointAngles& q) {
   for (size_t i = 0; i < q.size(); ++i) {
     const Joint& j = model.joints[i];
     if (!std::isfinite(q[i]) || q[i] < j.min_rad - 1e-12 || q[i] > j.max_rad + 1e-12)
-      throw InputError("joint_out_of_range", j.name,
+      throw InputError(ErrorCode::out_of_range, j.name,
                        "angle " + deg_text(q[i]) + " deg is outside the joint's limits [" + deg_text(j.min_rad) + ", " +
                            deg_text(j.max_rad) + "] deg");
   }
@@ -72,9 +72,9 @@ Pose pose_model(const Model& model, const JointAngles& angles_rad) {
 
 double sun_tracking_angle(const Model& model, int joint, const JointAngles& angles_rad, const Eigen::Vector3d& sun_dir_body) {
   check_count(model, angles_rad);
-  if (joint < 0 || joint >= int(model.joints.size())) throw InputError("invalid_value", "joint", "no joint " + std::to_string(joint));
+  if (joint < 0 || joint >= int(model.joints.size())) throw InputError(ErrorCode::invalid_value, "joint", "no joint " + std::to_string(joint));
   const double n = sun_dir_body.norm();
-  if (!(n > 0.0) || !std::isfinite(n)) throw InputError("invalid_value", "sun_dir_body", "Sun direction must be a non-zero finite vector");
+  if (!(n > 0.0) || !std::isfinite(n)) throw InputError(ErrorCode::invalid_value, "sun_dir_body", "Sun direction must be a non-zero finite vector");
   const Joint& j = model.joints[joint];
   const Part& child = model.parts[j.child_part];
   const Pose pose = place(model, angles_rad);
@@ -111,7 +111,7 @@ JointAngles articulate(const Model& model, const JointAngles& angles_rad, double
       case ArticulationLaw::table: {
         const auto& t = j.table_time_s;
         if (!(t_s >= t.front() && t_s <= t.back()))
-          throw InputError("out_of_range", j.name,
+          throw InputError(ErrorCode::out_of_range, j.name,
                            "time " + std::to_string(t_s) + " s is outside the joint's angle table [" + std::to_string(t.front()) +
                                ", " + std::to_string(t.back()) + "] s");
         size_t i = size_t(std::upper_bound(t.begin(), t.end(), t_s) - t.begin());
@@ -134,7 +134,7 @@ JointAngles parse_joint_angles(const Model& model, const std::string& text, cons
     if (item.empty()) continue;
     auto eq = item.find('=');
     if (eq == std::string::npos)
-      throw InputError("invalid_value", flag, "expected joint=deg, found '" + item + "'");
+      throw InputError(ErrorCode::invalid_value, flag, "expected joint=deg, found '" + item + "'");
     const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
     int ji = -1;
     for (size_t i = 0; i < model.joints.size(); ++i)
@@ -142,13 +142,13 @@ JointAngles parse_joint_angles(const Model& model, const std::string& text, cons
     if (ji < 0) {
       std::string names;
       for (const auto& j : model.joints) names += (names.empty() ? "" : ", ") + j.name;
-      throw InputError("unknown_joint", flag, "model '" + model.name + "' has no joint '" + name + "' (joints: " +
+      throw InputError(ErrorCode::unknown_joint, flag, "model '" + model.name + "' has no joint '" + name + "' (joints: " +
                                                   (names.empty() ? "none" : names) + ")");
     }
     char* end = nullptr;
     const double deg = std::strtod(value.c_str(), &end);
     if (value.empty() || *end != '\0' || !std::isfinite(deg))
-      throw InputError("invalid_value", flag, "joint '" + name + "': expected an angle in degrees, found '" + value + "'");
+      throw InputError(ErrorCode::invalid_value, flag, "joint '" + name + "': expected an angle in degrees, found '" + value + "'");
     q[ji] = deg * kDeg;
   }
   try {

@@ -29,11 +29,11 @@ constexpr const char* kFormat = "glint.model/1";
 
 json read_json_file(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw InputError("file_not_found", path, "model descriptor not found");
+  if (!in) throw InputError(ErrorCode::file_not_found, path, "model descriptor not found");
   try {
     return json::parse(in);
   } catch (const json::parse_error& e) {
-    throw InputError("invalid_json", path, std::string("not valid JSON: ") + e.what());
+    throw InputError(ErrorCode::invalid_json, path, std::string("not valid JSON: ") + e.what());
   }
 }
 
@@ -45,31 +45,31 @@ Eigen::Vector3d vec3(JsonReader& r, const std::string& key) {
 Eigen::Vector3d unit3(JsonReader& r, const std::string& key) {
   Eigen::Vector3d v = vec3(r, key);
   if (std::abs(v.norm() - 1.0) > 1e-6)
-    r.fail(key, "not_unit", "expected a unit vector (|v| = 1 within 1e-6), found |v| = " + std::to_string(v.norm()));
+    r.fail(key, ErrorCode::invalid_value, "expected a unit vector (|v| = 1 within 1e-6), found |v| = " + std::to_string(v.norm()));
   return v;
 }
 
 Eigen::Matrix3d inertia3(JsonReader& r, const std::string& key, bool allow_zero) {
   const json& m = r.raw(key);
   const std::string where = r.at(key);
-  if (!m.is_array() || m.size() != 3) throw InputError("wrong_type", where, "expected a 3x3 array of numbers");
+  if (!m.is_array() || m.size() != 3) throw InputError(ErrorCode::wrong_type, where, "expected a 3x3 array of numbers");
   Eigen::Matrix3d I;
   for (int i = 0; i < 3; ++i) {
-    if (!m[i].is_array() || m[i].size() != 3) throw InputError("wrong_type", where, "expected a 3x3 array of numbers");
+    if (!m[i].is_array() || m[i].size() != 3) throw InputError(ErrorCode::wrong_type, where, "expected a 3x3 array of numbers");
     for (int j = 0; j < 3; ++j) I(i, j) = checked_number(m[i][j], where + "/" + std::to_string(i) + "/" + std::to_string(j), {});
   }
   const double scale = I.cwiseAbs().maxCoeff();
   if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-9 * std::max(scale, 1.0))
-    throw InputError("not_symmetric", where, "inertia tensor must be symmetric");
+    throw InputError(ErrorCode::invalid_inertia, where, "inertia tensor must be symmetric");
   if (allow_zero && scale == 0.0) return I;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
   const Eigen::Vector3d p = es.eigenvalues();
   if (!(p(0) > 0.0))
-    throw InputError("not_positive_definite", where,
+    throw InputError(ErrorCode::invalid_inertia, where,
                      "inertia tensor must be positive definite; smallest principal moment is " + std::to_string(p(0)));
   // A real mass distribution satisfies the triangle inequality I1 + I2 >= I3.
   if (p(0) + p(1) < p(2) * (1.0 - 1e-6))  // 1e-6: descriptors print rounded values
-    throw InputError("not_physical", where, "principal moments violate I1 + I2 >= I3");
+    throw InputError(ErrorCode::invalid_inertia, where, "principal moments violate I1 + I2 >= I3");
   return I;
 }
 
@@ -96,12 +96,12 @@ int material_index(Model& model, const std::string& name) {
 void read_part(Model& model, JsonReader p, const std::string& dir, const std::map<std::string, Optical>& optical) {
   Part part;
   part.name = p.get_string("name");
-  if (part.name.empty()) p.fail("name", "invalid_value", "part name must not be empty");
-  if (find_part(model, part.name) >= 0) p.fail("name", "duplicate", "part '" + part.name + "' is defined twice");
+  if (part.name.empty()) p.fail("name", ErrorCode::invalid_value, "part name must not be empty");
+  if (find_part(model, part.name) >= 0) p.fail("name", ErrorCode::duplicate, "part '" + part.name + "' is defined twice");
   if (auto parent = p.opt_string("parent")) {
     part.parent = find_part(model, *parent);
     if (part.parent < 0)
-      p.fail("parent", "unknown_part", "unknown part '" + *parent + "' (parents must be listed before their children)");
+      p.fail("parent", ErrorCode::unknown_part, "unknown part '" + *parent + "' (parents must be listed before their children)");
   }
   part.closed = p.get_bool_or("closed", true);
   part.parent_from_part_rest = placement(p);
@@ -114,7 +114,7 @@ void read_part(Model& model, JsonReader p, const std::string& dir, const std::ma
   const std::string key = p.one_of({"material", "materials"});
   auto check_optical = [&](const std::string& mat, const std::string& where) {
     if (!optical.count(mat))
-      throw InputError("unknown_material", where, "material '" + mat + "' has no entry in /optical (rho, s)");
+      throw InputError(ErrorCode::unknown_material, where, "material '" + mat + "' has no entry in /optical (rho, s)");
   };
   if (key == "material") {
     const std::string mat = p.get_string("material");
@@ -124,7 +124,7 @@ void read_part(Model& model, JsonReader p, const std::string& dir, const std::ma
     JsonReader mats = p.object("materials");
     for (size_t g = 0; g < im.groups.size(); ++g) {
       if (!mats.has(im.groups[g]))
-        mats.fail("", "missing_material", "mesh group '" + im.groups[g] + "' of " + mesh_file + " has no material");
+        mats.fail("", ErrorCode::invalid_model, "mesh group '" + im.groups[g] + "' of " + mesh_file + " has no material");
       const std::string mat = mats.get_string(im.groups[g]);
       check_optical(mat, mats.at(im.groups[g]));
       group_material[g] = material_index(model, mat);
@@ -136,14 +136,14 @@ void read_part(Model& model, JsonReader p, const std::string& dir, const std::ma
 
   MeshCheck c = check_mesh(part.mesh);
   if (c.degenerate_triangle >= 0)
-    p.fail("mesh", "degenerate_triangle",
+    p.fail("mesh", ErrorCode::invalid_mesh,
            mesh_file + ": triangle " + std::to_string(c.degenerate_triangle) + " is degenerate (area below 1e-10 m^2 or repeated vertex)");
   if (part.closed && !c.watertight())
-    p.fail("mesh", "not_watertight",
+    p.fail("mesh", ErrorCode::invalid_mesh,
            mesh_file + ": " + std::to_string(c.unmatched_edges) + " edges are not shared by exactly two consistently oriented triangles (set \"closed\": false for open surfaces)");
-  if (part.closed && !c.outward()) p.fail("mesh", "inward_normals", mesh_file + ": closed mesh has inward-facing triangles");
+  if (part.closed && !c.outward()) p.fail("mesh", ErrorCode::invalid_mesh, mesh_file + ": closed mesh has inward-facing triangles");
   if (auto crease = p.opt_number("smooth_angle_deg", {0.0, 90.0, true, false})) {
-    if (file_normals) p.fail("smooth_angle_deg", "conflict", "use either \"file_normals\" or \"smooth_angle_deg\"");
+    if (file_normals) p.fail("smooth_angle_deg", ErrorCode::conflicting_fields, "use either \"file_normals\" or \"smooth_angle_deg\"");
     smooth_vertex_normals(part.mesh, *crease * kDeg);
   }
   p.finish();
@@ -153,17 +153,17 @@ void read_part(Model& model, JsonReader p, const std::string& dir, const std::ma
 void read_joint(Model& model, JsonReader j) {
   Joint joint;
   joint.name = j.get_string("name");
-  if (joint.name.empty()) j.fail("name", "invalid_value", "joint name must not be empty");
-  if (find_joint(model, joint.name) >= 0) j.fail("name", "duplicate", "joint '" + joint.name + "' is defined twice");
+  if (joint.name.empty()) j.fail("name", ErrorCode::invalid_value, "joint name must not be empty");
+  if (find_joint(model, joint.name) >= 0) j.fail("name", ErrorCode::duplicate, "joint '" + joint.name + "' is defined twice");
   const std::string child = j.get_string("child");
   joint.child_part = find_part(model, child);
-  if (joint.child_part < 0) j.fail("child", "unknown_part", "unknown part '" + child + "'");
+  if (joint.child_part < 0) j.fail("child", ErrorCode::unknown_part, "unknown part '" + child + "'");
   if (model.parts[joint.child_part].joint >= 0)
-    j.fail("child", "duplicate", "part '" + child + "' already has a joint");
+    j.fail("child", ErrorCode::duplicate, "part '" + child + "' already has a joint");
   joint.axis_parent = unit3(j, "axis");
   joint.origin_parent_m = vec3(j, "origin_m");
   auto lim = j.get_numbers("limits_deg", 2);
-  if (!(lim[0] <= lim[1])) j.fail("limits_deg", "invalid_value", "expected [min, max] with min <= max");
+  if (!(lim[0] <= lim[1])) j.fail("limits_deg", ErrorCode::invalid_value, "expected [min, max] with min <= max");
   joint.min_rad = lim[0] * kDeg;
   joint.max_rad = lim[1] * kDeg;
   double def = j.get_number("default_deg", Range::closed(lim[0], lim[1]));
@@ -176,10 +176,10 @@ void read_joint(Model& model, JsonReader j) {
     joint.table_time_s = t.get_numbers("time_s", t.raw("time_s").size());
     auto deg = t.get_numbers("deg", t.raw("deg").size(), Range::closed(lim[0], lim[1]));
     if (joint.table_time_s.size() < 2 || deg.size() != joint.table_time_s.size())
-      t.fail("", "invalid_value", "table needs at least 2 entries and as many angles as times");
+      t.fail("", ErrorCode::invalid_value, "table needs at least 2 entries and as many angles as times");
     for (size_t i = 1; i < deg.size(); ++i)
       if (!(joint.table_time_s[i] > joint.table_time_s[i - 1]))
-        t.fail("time_s", "invalid_value", "times must be strictly increasing");
+        t.fail("time_s", ErrorCode::invalid_value, "times must be strictly increasing");
     for (double d : deg) joint.table_rad.push_back(d * kDeg);
     t.finish();
   }
@@ -202,7 +202,7 @@ std::vector<double> joint_angle_map(const Model& model, const json& m, const std
   for (const auto& [name, value] : m.items()) {
     const std::string at = json_pointer_append(where, name);
     int ji = find_joint(model, name);
-    if (ji < 0) throw InputError("unknown_joint", at, "unknown joint '" + name + "'");
+    if (ji < 0) throw InputError(ErrorCode::unknown_joint, at, "unknown joint '" + name + "'");
     const Joint& jt = model.joints[ji];
     q[ji] = checked_number(value, at, Range::closed(jt.min_rad / kDeg - 1e-9, jt.max_rad / kDeg + 1e-9)) * kDeg;
   }
@@ -217,14 +217,14 @@ void read_mass(Model& model, JsonReader m) {
   if (m.has("reference_angles_deg"))
     mp.reference_rad = joint_angle_map(model, object_at(m, "reference_angles_deg"), m.at("reference_angles_deg"), true);
   const json& moving = m.raw("moving_parts");
-  if (!moving.is_array()) m.fail("moving_parts", "wrong_type", "expected an array");
+  if (!moving.is_array()) m.fail("moving_parts", ErrorCode::wrong_type, "expected an array");
   double moving_mass = 0.0;
   for (size_t i = 0; i < moving.size(); ++i) {
     JsonReader r(moving[i], m.at("moving_parts") + "/" + std::to_string(i));
     PartMass pm;
     const std::string part = r.get_string("part");
     pm.part = find_part(model, part);
-    if (pm.part < 0) r.fail("part", "unknown_part", "unknown part '" + part + "'");
+    if (pm.part < 0) r.fail("part", ErrorCode::unknown_part, "unknown part '" + part + "'");
     pm.mass_kg = r.get_number("mass_kg", Range::positive());
     pm.com_part_m = vec3(r, "com_m");
     pm.inertia_com_part = inertia3(r, "inertia_kgm2", false);
@@ -232,7 +232,7 @@ void read_mass(Model& model, JsonReader m) {
     moving_mass += pm.mass_kg;
     mp.moving_parts.push_back(pm);
   }
-  if (moving_mass > mp.mass_kg) m.fail("moving_parts", "invalid_value", "moving parts weigh more than the whole model");
+  if (moving_mass > mp.mass_kg) m.fail("moving_parts", ErrorCode::invalid_value, "moving parts weigh more than the whole model");
   m.finish();
 }
 
@@ -268,7 +268,7 @@ Model load_model_file(const std::string& descriptor_path) {
   model.source_dir = dir;
   try {
     const std::string format = r.get_string("format");
-    if (format != kFormat) r.fail("format", "unsupported_format", "expected \"" + std::string(kFormat) + "\", found \"" + format + "\"");
+    if (format != kFormat) r.fail("format", ErrorCode::unsupported_format, "expected \"" + std::string(kFormat) + "\", found \"" + format + "\"");
     model.name = r.get_string("name");
     model.description = r.get_string("description");
 
@@ -282,10 +282,10 @@ Model load_model_file(const std::string& descriptor_path) {
       optical[mat] = op;
     }
     const json& parts = r.raw("parts");
-    if (!parts.is_array() || parts.empty()) r.fail("parts", "invalid_value", "expected a non-empty array of parts");
+    if (!parts.is_array() || parts.empty()) r.fail("parts", ErrorCode::invalid_value, "expected a non-empty array of parts");
     for (size_t i = 0; i < parts.size(); ++i) read_part(model, JsonReader(parts[i], "/parts/" + std::to_string(i)), dir, optical);
     const json& joints = r.raw("joints");
-    if (!joints.is_array()) r.fail("joints", "wrong_type", "expected an array of joints");
+    if (!joints.is_array()) r.fail("joints", ErrorCode::wrong_type, "expected an array of joints");
     for (size_t i = 0; i < joints.size(); ++i) read_joint(model, JsonReader(joints[i], "/joints/" + std::to_string(i)));
     read_mass(model, r.object("mass"));
     if (r.has("magnetic_tensor")) {
@@ -305,7 +305,7 @@ Model load_model_file(const std::string& descriptor_path) {
 
 void apply_preset(Model& model, const std::string& preset) {
   auto it = model.presets.find(preset);
-  if (it == model.presets.end()) throw InputError("unknown_preset", preset, "model '" + model.name + "' has no preset '" + preset + "'");
+  if (it == model.presets.end()) throw InputError(ErrorCode::unknown_preset, preset, "model '" + model.name + "' has no preset '" + preset + "'");
   for (auto& j : model.joints) j.default_rad = it->second.at(j.name);
   model.preset = preset;
 }
@@ -315,7 +315,7 @@ namespace {
 std::vector<std::string> model_folders(const std::string& models_dir) {
   std::vector<std::string> out;
   std::error_code ec;
-  if (!fs::is_directory(models_dir, ec)) throw InputError("not_found", models_dir, "models folder not found");
+  if (!fs::is_directory(models_dir, ec)) throw InputError(ErrorCode::file_not_found, models_dir, "models folder not found");
   for (const auto& e : fs::directory_iterator(models_dir))
     if (e.is_directory() && fs::is_regular_file(e.path() / "model.json")) out.push_back(e.path().filename().string());
   std::sort(out.begin(), out.end());
@@ -338,7 +338,7 @@ Model load_model(const std::string& models_dir, const std::string& name_or_prese
   }
   std::string known;
   for (const auto& s : list_models(models_dir)) known += (known.empty() ? "" : ", ") + s.name;
-  throw InputError("unknown_model", name_or_preset, "no model or preset of that name; known: " + known);
+  throw InputError(ErrorCode::unknown_model, name_or_preset, "no model or preset of that name; known: " + known);
 }
 
 std::vector<ModelSummary> list_models(const std::string& models_dir) {
@@ -346,7 +346,7 @@ std::vector<ModelSummary> list_models(const std::string& models_dir) {
   for (const auto& folder : model_folders(models_dir)) {
     const std::string path = (fs::path(models_dir) / folder / "model.json").string();
     const json doc = read_json_file(path);
-    if (!doc.is_object()) throw InputError("wrong_type", path, "descriptor must be a JSON object");
+    if (!doc.is_object()) throw InputError(ErrorCode::wrong_type, path, "descriptor must be a JSON object");
     ModelSummary s;
     s.name = s.model = folder;
     s.description = doc.value("description", std::string());
@@ -365,7 +365,7 @@ std::vector<ModelSummary> list_models(const std::string& models_dir) {
   std::set<std::string> seen;
   for (const auto& s : out)
     if (!seen.insert(s.name).second)
-      throw InputError("duplicate_name", models_dir + "/" + s.model + "/model.json",
+      throw InputError(ErrorCode::duplicate, models_dir + "/" + s.model + "/model.json",
                        "name '" + s.name + "' is used by more than one model or preset");
   // Models in name order, each followed by its presets in natural order (goes8 < goes10).
   auto natural_less = [](const std::string& a, const std::string& b) {

@@ -32,7 +32,7 @@ void add_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& paren
     auto [git, inserted] = group_index.emplace(group, static_cast<std::uint16_t>(out.groups.size()));
     if (inserted) out.groups.push_back(group);
     if (with_normals && !m.HasNormals())
-      throw InputError("invalid_mesh", where, "\"file_normals\" is set but mesh group '" + group + "' has no vertex normals");
+      throw InputError(ErrorCode::invalid_mesh, where, "\"file_normals\" is set but mesh group '" + group + "' has no vertex normals");
     // Weld by exact position (and normal) so faces of different groups share vertices.
     std::vector<std::uint32_t> remap(m.mNumVertices);
     for (unsigned v = 0; v < m.mNumVertices; ++v) {
@@ -41,7 +41,7 @@ void add_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& paren
       if (with_normals) {
         n = normal_matrix * m.mNormals[v];
         if (!(n.Length() > 0.5f))
-          throw InputError("invalid_mesh", where, "vertex normal of length " + std::to_string(n.Length()) + " in group '" + group + "'");
+          throw InputError(ErrorCode::invalid_mesh, where, "vertex normal of length " + std::to_string(n.Length()) + " in group '" + group + "'");
         n.Normalize();
       }
       WeldKey key{p.x, p.y, p.z, n.x, n.y, n.z};
@@ -67,17 +67,17 @@ void add_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& paren
 
 ImportedMesh import_mesh(const std::string& path, const std::string& where, bool with_normals) {
   if (!std::filesystem::is_regular_file(path))
-    throw InputError("file_not_found", where, "mesh file not found: " + path);
+    throw InputError(ErrorCode::file_not_found, where, "mesh file not found: " + path);
   Assimp::Importer importer;
   // No FindDegenerates/JoinIdenticalVertices: degenerate triangles must reach our own check.
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-    throw InputError("invalid_mesh", where, "cannot read mesh " + path + ": " + importer.GetErrorString());
+    throw InputError(ErrorCode::invalid_mesh, where, "cannot read mesh " + path + ": " + importer.GetErrorString());
   ImportedMesh out;
   std::map<WeldKey, std::uint32_t> weld;
   std::map<std::string, std::uint16_t> group_index;
   add_node(*scene, *scene->mRootNode, aiMatrix4x4(), out, weld, group_index, with_normals, where);
-  if (out.mesh.triangles.empty()) throw InputError("invalid_mesh", where, "mesh has no triangles: " + path);
+  if (out.mesh.triangles.empty()) throw InputError(ErrorCode::invalid_mesh, where, "mesh has no triangles: " + path);
   return out;
 }
 

@@ -17,7 +17,7 @@ constexpr double kMicrometre_m = 1e-6;
 Band read_band(JsonReader& r) {
   Band b;
   b.name = r.get_string("name");
-  if (b.name.empty()) r.fail("name", "invalid_value", "expected a non-empty band name");
+  if (b.name.empty()) r.fail("name", ErrorCode::invalid_value, "expected a non-empty band name");
   b.description = r.get_string("description");
   b.system = r.get_enum("system", {"vega", "ab"}) == "ab" ? MagnitudeSystem::ab : MagnitudeSystem::vega;
   b.sun_mag_1au = r.get_number("sun_mag_1au", Range::closed(-40.0, 0.0));
@@ -34,11 +34,11 @@ ExtinctionCurve read_curve(JsonReader& r) {
   const auto& lam = r.raw("lambda_um");
   const auto& k = r.raw("k_mag_per_airmass");
   if (!lam.is_array() || !k.is_array() || lam.size() != k.size() || lam.size() < 2)
-    r.fail("lambda_um", "invalid_value", "expected two arrays of equal length >= 2 (lambda_um, k_mag_per_airmass)");
+    r.fail("lambda_um", ErrorCode::invalid_value, "expected two arrays of equal length >= 2 (lambda_um, k_mag_per_airmass)");
   for (std::size_t i = 0; i < lam.size(); ++i) {
     double l = checked_number(lam[i], r.at("lambda_um") + "/" + std::to_string(i), Range::positive());
     if (!c.lambda_m.empty() && !(l * kMicrometre_m > c.lambda_m.back()))
-      r.fail("lambda_um", "invalid_value", "wavelengths must be strictly ascending");
+      r.fail("lambda_um", ErrorCode::invalid_value, "wavelengths must be strictly ascending");
     c.lambda_m.push_back(l * kMicrometre_m);
     c.k_mag_per_airmass.push_back(
         checked_number(k[i], r.at("k_mag_per_airmass") + "/" + std::to_string(i), Range::non_negative()));
@@ -54,7 +54,7 @@ const char* to_string(MagnitudeSystem system) { return system == MagnitudeSystem
 
 double ExtinctionCurve::at(double lambda) const {
   if (lambda_m.empty() || lambda < lambda_m.front() || lambda > lambda_m.back())
-    throw InputError("out_of_range", "extinction curve",
+    throw InputError(ErrorCode::out_of_range, "extinction curve",
                      "wavelength " + std::to_string(lambda) + " m outside the tabulated range");
   std::size_t j = 0;
   while (j + 2 < lambda_m.size() && lambda > lambda_m[j + 1]) ++j;
@@ -65,12 +65,12 @@ double ExtinctionCurve::at(double lambda) const {
 BandTable load_band_table(const std::string& assets_dir) {
   const std::string path = assets_dir + "/bands/bands.json";
   std::ifstream in(path);
-  if (!in) throw InputError("file_not_found", path, "cannot open the band table");
+  if (!in) throw InputError(ErrorCode::file_not_found, path, "cannot open the band table");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError("invalid_json", path, e.what());
+    throw InputError(ErrorCode::invalid_json, path, e.what());
   }
   try {
     JsonReader root(j, "");
@@ -79,12 +79,12 @@ BandTable load_band_table(const std::string& assets_dir) {
     JsonReader curve = root.object("extinction_curve");
     table.extinction = read_curve(curve);
     const auto& arr = root.raw("bands");
-    if (!arr.is_array() || arr.empty()) root.fail("bands", "invalid_value", "expected a non-empty array of bands");
+    if (!arr.is_array() || arr.empty()) root.fail("bands", ErrorCode::invalid_value, "expected a non-empty array of bands");
     std::set<std::string> seen;
     for (std::size_t i = 0; i < arr.size(); ++i) {
       JsonReader r(arr[i], root.at("bands") + "/" + std::to_string(i));
       Band b = read_band(r);
-      if (!seen.insert(b.name).second) r.fail("name", "duplicate", "band '" + b.name + "' defined twice");
+      if (!seen.insert(b.name).second) r.fail("name", ErrorCode::duplicate, "band '" + b.name + "' defined twice");
       table.bands.push_back(std::move(b));
     }
     root.finish();
@@ -101,7 +101,7 @@ const Band& find_band(const std::vector<Band>& bands, const std::string& name, c
     if (b.name == name) return b;
   std::string known;
   for (const auto& b : bands) known += (known.empty() ? "" : ", ") + b.name;
-  throw InputError("unknown_band", where, "unknown band '" + name + "'; known bands: " + known);
+  throw InputError(ErrorCode::unknown_band, where, "unknown band '" + name + "'; known bands: " + known);
 }
 
 }  // namespace glint::render

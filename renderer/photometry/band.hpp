@@ -52,7 +52,7 @@ BandTable load_band_table(const std::string& assets_dir);
 std::vector<Band> load_bands(const std::string& assets_dir);
 
 /// The band called `name` (case-sensitive: "r" is Sloan r', "R" Cousins R). Throws
-/// InputError("unknown_band", where, ...) listing the known names.
+/// InputError(ErrorCode::unknown_band, where, ...) listing the known names.
 const Band& find_band(const std::vector<Band>& bands, const std::string& name, const std::string& where = "");
 
 }  // namespace glint::render

@@ -4,11 +4,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "dynamics/core/error.hpp"
+
 namespace glint::render {
 
 namespace {
 void require(bool ok, const char* what) {
-  if (!ok) throw std::invalid_argument(std::string("apparent_magnitude: ") + what);
+  if (!ok) throw InternalError(std::string("apparent_magnitude: ") + what);
 }
 }  // namespace
 

@@ -28,7 +28,7 @@ void on_device_error(void*, RTCError code, const char* message) {
 
 DeviceHandle make_embree_device() {
   RTCDevice d = rtcNewDevice("verbose=0");
-  if (!d) throw ComputeError("embree_device", std::string("cannot create an Embree device: ") +
+  if (!d) throw ComputeError(ErrorCode::embree, std::string("cannot create an Embree device: ") +
                                                   error_name(rtcGetDeviceError(nullptr)));
   rtcSetDeviceErrorFunction(d, on_device_error, nullptr);
   return DeviceHandle(d);
@@ -36,7 +36,7 @@ DeviceHandle make_embree_device() {
 
 void check_embree(RTCDevice device, const char* what) {
   const RTCError e = rtcGetDeviceError(device);
-  if (e != RTC_ERROR_NONE) throw ComputeError("embree", std::string(what) + ": Embree error: " + error_name(e));
+  if (e != RTC_ERROR_NONE) throw ComputeError(ErrorCode::embree, std::string(what) + ": Embree error: " + error_name(e));
 }
 
 }  // namespace glint::render

@@ -15,14 +15,14 @@ Model resolve_model(const std::string& assets_dir, const std::string& name, cons
     if (!m) {
       std::string known;
       for (const auto& n : builtin_primitive_names()) known += (known.empty() ? "" : ", ") + prefix + n;
-      throw InputError("unknown_model", where, "unknown built-in model '" + name + "' (known: " + known + ")");
+      throw InputError(ErrorCode::unknown_model, where, "unknown built-in model '" + name + "' (known: " + known + ")");
     }
     return std::move(*m);
   }
   try {
     return load_model(assets_dir + "/models", name);
   } catch (const InputError& e) {
-    if (e.code() == "unknown_model" || e.code() == "file_not_found")
+    if (e.code() == ErrorCode::unknown_model || e.code() == ErrorCode::file_not_found)
       throw InputError(e.code(), where, e.message() + " (or builtin:sphere|plate|cube|vgroove|mirror_sphere)");
     throw;
   }

@@ -26,17 +26,17 @@ SceneModel::SceneModel(const Model& model) : device_(make_embree_device()) {
     const Mesh& mesh = part.mesh;
     const std::string where = "model '" + model.name + "' part '" + part.name + "'";
     if (mesh.material_of_triangle.size() != mesh.triangles.size())
-      throw InputError("invalid_model", where, "needs one material index per triangle");
+      throw InputError(ErrorCode::invalid_model, where, "needs one material index per triangle");
     PartBVH bvh;
     bvh.vertices = mesh.positions;
     for (const auto& v : mesh.positions) bvh.radius_m = std::max(bvh.radius_m, static_cast<double>(v.norm()));
     if (!mesh.normals.empty()) {
       if (mesh.normals.size() != mesh.positions.size())
-        throw InputError("invalid_model", where, "has " + std::to_string(mesh.normals.size()) + " normals for " +
+        throw InputError(ErrorCode::invalid_model, where, "has " + std::to_string(mesh.normals.size()) + " normals for " +
                                                      std::to_string(mesh.positions.size()) + " vertices");
       bvh.normals = mesh.normals;
       for (auto& n : bvh.normals) {
-        if (!(n.norm() > 0.0f)) throw InputError("invalid_model", where, "has a zero vertex normal");
+        if (!(n.norm() > 0.0f)) throw InputError(ErrorCode::invalid_model, where, "has a zero vertex normal");
         n.normalize();
       }
       bvh.indices = mesh.triangles;
@@ -46,15 +46,15 @@ SceneModel::SceneModel(const Model& model) : device_(make_embree_device()) {
       const auto& tri = mesh.triangles[t];
       for (auto i : tri)
         if (i >= mesh.positions.size())
-          throw InputError("invalid_model", where, "triangle " + std::to_string(t) + " refers to missing vertex " +
+          throw InputError(ErrorCode::invalid_model, where, "triangle " + std::to_string(t) + " refers to missing vertex " +
                                                        std::to_string(i));
       if (mesh.material_of_triangle[t] >= model.materials.size())
-        throw InputError("invalid_model", where, "triangle " + std::to_string(t) + " has material index " +
+        throw InputError(ErrorCode::invalid_model, where, "triangle " + std::to_string(t) + " has material index " +
                                                      std::to_string(mesh.material_of_triangle[t]) + " out of range");
       const Eigen::Vector3f n = (mesh.positions[tri[1]] - mesh.positions[tri[0]])
                                     .cross(mesh.positions[tri[2]] - mesh.positions[tri[0]]);
       if (!(n.norm() > 0.0f))
-        throw InputError("degenerate_triangle", where, "triangle " + std::to_string(t) + " has zero area");
+        throw InputError(ErrorCode::invalid_model, where, "triangle " + std::to_string(t) + " has zero area");
       bvh.triangles[t] = {n.normalized(), mesh.material_of_triangle[t]};
     }
     bvh.scene = SceneHandle(rtcNewScene(device_.get()));
@@ -82,7 +82,7 @@ SceneModel::SceneModel(const Model& model) : device_(make_embree_device()) {
 
 PosedScene SceneModel::pose(const Pose& pose) const {
   if (pose.body_from_part.size() != parts_.size())
-    throw InputError("invalid_pose", "pose", "has " + std::to_string(pose.body_from_part.size()) +
+    throw InternalError("SceneModel::pose: the pose has " + std::to_string(pose.body_from_part.size()) +
                                                  " part transforms, the model has " + std::to_string(parts_.size()));
   PosedScene ps;
   ps.body_from_part_ = pose.body_from_part;

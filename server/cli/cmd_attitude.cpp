@@ -91,7 +91,7 @@ void run_attitude(const AttitudeCommandOptions& opt, const GlobalOptions& global
   std::ofstream file;
   if (!opt.output.out.empty()) {
     file.open(opt.output.out);
-    if (!file) throw InputError("invalid_value", "--out", "cannot write " + opt.output.out);
+    if (!file) throw InputError(ErrorCode::invalid_value, "--out", "cannot write " + opt.output.out);
   }
   std::ostream& out = opt.output.out.empty() ? std::cout : file;
   const std::vector<std::string> cols = {"epoch_utc", "t_s", "q_w", "q_x", "q_y", "q_z", "omega_x_radps", "omega_y_radps",

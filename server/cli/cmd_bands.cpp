@@ -46,7 +46,7 @@ Command add_bands_command(CLI::App& app, const GlobalOptions& global) {
               return;
             }
             std::ofstream f(opts->out, std::ios::binary);
-            if (!(f << text)) throw InputError("cannot_write", "--out", "cannot write " + opts->out);
+            if (!(f << text)) throw InputError(ErrorCode::io_error, "--out", "cannot write " + opts->out);
           }};
 }
 

@@ -49,7 +49,7 @@ struct GeometryArgs {
 
 std::string read_file(const std::string& path, const std::string& flag) {
   std::ifstream f(path);
-  if (!f) throw InputError("file_not_found", flag, "cannot open '" + path + "'");
+  if (!f) throw InputError(ErrorCode::file_not_found, flag, "cannot open '" + path + "'");
   std::stringstream ss;
   ss << f.rdbuf();
   return ss.str();
@@ -57,29 +57,29 @@ std::string read_file(const std::string& path, const std::string& flag) {
 
 Tle select_tle(const GeometryArgs& a) {
   if (!a.tle_lines.empty() && !a.tle_file.empty())
-    throw InputError("conflicting_options", "--tle", "give either --tle L1 L2 or --tle-file F, not both");
+    throw InputError(ErrorCode::conflicting_fields, "--tle", "give either --tle L1 L2 or --tle-file F, not both");
   if (!a.tle_lines.empty()) return parse_tle(a.tle_lines, {true, "--tle", 1});
-  if (a.tle_file.empty()) throw InputError("missing_option", "--tle", "an element set is required: --tle L1 L2 or --tle-file F");
+  if (a.tle_file.empty()) throw InputError(ErrorCode::missing_field, "--tle", "an element set is required: --tle L1 L2 or --tle-file F");
   auto sets = parse_tle_catalog(read_file(a.tle_file, "--tle-file"), {true, a.tle_file, 1});
-  if (sets.empty()) throw InputError("invalid_tle", a.tle_file, "no element set in the file");
+  if (sets.empty()) throw InputError(ErrorCode::invalid_tle, a.tle_file, "no element set in the file");
   if (a.norad >= 0) {
     for (const auto& s : sets)
       if (s.catalog_number == a.norad) return s;
-    throw InputError("not_found", "--norad", "no element set for catalogue number " + std::to_string(a.norad) + " in " + a.tle_file);
+    throw InputError(ErrorCode::unknown_norad, "--norad", "no element set for catalogue number " + std::to_string(a.norad) + " in " + a.tle_file);
   }
   if (sets.size() > 1)
-    throw InputError("ambiguous", "--tle-file", std::to_string(sets.size()) + " element sets in " + a.tle_file + "; choose one with --norad N");
+    throw InputError(ErrorCode::ambiguous, "--tle-file", std::to_string(sets.size()) + " element sets in " + a.tle_file + "; choose one with --norad N");
   return sets.front();
 }
 
 Site select_site(const GeometryArgs& a, const GlobalOptions& g) {
   bool explicit_coords = !std::isnan(a.lat_deg) || !std::isnan(a.lon_deg) || !std::isnan(a.alt_m);
   if (!a.site.empty() && explicit_coords)
-    throw InputError("conflicting_options", "--site", "give either --site NAME or --lat-deg/--lon-deg/--alt-m, not both");
+    throw InputError(ErrorCode::conflicting_fields, "--site", "give either --site NAME or --lat-deg/--lon-deg/--alt-m, not both");
   if (!a.site.empty()) return find_site(assets_dir(g), a.site);
-  if (!explicit_coords) throw InputError("missing_option", "--site", "an observer is required: --site NAME or --lat-deg --lon-deg --alt-m");
+  if (!explicit_coords) throw InputError(ErrorCode::missing_field, "--site", "an observer is required: --site NAME or --lat-deg --lon-deg --alt-m");
   if (std::isnan(a.lat_deg) || std::isnan(a.lon_deg) || std::isnan(a.alt_m))
-    throw InputError("missing_option", "--lat-deg", "explicit coordinates need all of --lat-deg, --lon-deg and --alt-m");
+    throw InputError(ErrorCode::missing_field, "--lat-deg", "explicit coordinates need all of --lat-deg, --lon-deg and --alt-m");
   return Site::from_degrees("custom", a.lat_deg, a.lon_deg, a.alt_m, "--lat-deg/--lon-deg/--alt-m");
 }
 
@@ -144,11 +144,11 @@ void parse_minutes(const std::string& s, double& a, double& b, double& c) {
   char x = 0, y = 0;
   std::istringstream is(s);
   if (!(is >> a >> x >> b >> y >> c) || x != ':' || y != ':' || !(c > 0) || b < a)
-    throw InputError("invalid_value", "--minutes", "expected START:STOP:STEP in minutes with STEP > 0 and STOP ≥ START, got '" + s + "'");
+    throw InputError(ErrorCode::invalid_value, "--minutes", "expected START:STOP:STEP in minutes with STEP > 0 and STOP ≥ START, got '" + s + "'");
 }
 
 void run_teme(const GeometryArgs& a, std::ostream& os) {
-  if (a.tle_file.empty()) throw InputError("missing_option", "--tle-file", "--teme reads element sets from --tle-file F");
+  if (a.tle_file.empty()) throw InputError(ErrorCode::missing_field, "--tle-file", "--teme reads element sets from --tle-file F");
   Sgp4Mode mode = a.mode == "a" ? Sgp4Mode::afspc : Sgp4Mode::improved;
   std::istringstream is(read_file(a.tle_file, "--tle-file"));
   std::string line, l1;
@@ -166,7 +166,7 @@ void run_teme(const GeometryArgs& a, std::ostream& os) {
       continue;
     }
     if (line.rfind("2 ", 0) != 0) continue;
-    if (l1.empty()) throw InputError("invalid_tle", a.tle_file + ": line " + std::to_string(n), "line 2 without a line 1 before it");
+    if (l1.empty()) throw InputError(ErrorCode::invalid_tle, a.tle_file + ": line " + std::to_string(n), "line 2 without a line 1 before it");
     std::string l2 = line.substr(0, std::min<size_t>(69, line.size()));
     std::string extra = line.size() > 69 ? line.substr(69) : "";
     TleParseOptions opt{false, a.tle_file, l1_no};
@@ -180,7 +180,7 @@ void run_teme(const GeometryArgs& a, std::ostream& os) {
       std::istringstream ex(extra);
       double s0, s1, st;
       if (!(ex >> s0 >> s1 >> st) || !(st > 0))
-        throw InputError("invalid_value", a.tle_file + ": line " + std::to_string(n) + ", columns 70-",
+        throw InputError(ErrorCode::invalid_value, a.tle_file + ": line " + std::to_string(n) + ", columns 70-",
                          "expected start, stop and step minutes after column 69 (or give --minutes START:STOP:STEP)");
       times = verification_times(s0, s1, st);
     }
@@ -207,7 +207,7 @@ void run(const GeometryArgs& a, const GlobalOptions& g) {
   std::ostream* os = &std::cout;
   if (!a.out.out.empty()) {
     file.open(a.out.out);
-    if (!file) throw InputError("file_not_writable", "--out", "cannot write '" + a.out.out + "'");
+    if (!file) throw InputError(ErrorCode::io_error, "--out", "cannot write '" + a.out.out + "'");
     os = &file;
   }
   if (a.teme) {
@@ -232,11 +232,11 @@ void run(const GeometryArgs& a, const GlobalOptions& g) {
   if (!a.eop_file.empty()) eop = std::make_shared<EopTable>(EopTable::from_file(a.eop_file));
   Epoch start = a.start.empty() ? tle.epoch : parse_iso8601_utc(a.start, "--start");
   if (!(a.duration_s >= 0.0) || !std::isfinite(a.duration_s))
-    throw InputError("invalid_value", "--duration-s", "expected a duration ≥ 0 s");
+    throw InputError(ErrorCode::invalid_value, "--duration-s", "expected a duration ≥ 0 s");
   if (!(a.cadence_s > 0.0) || !std::isfinite(a.cadence_s))
-    throw InputError("invalid_value", "--cadence-s", "expected a cadence > 0 s");
+    throw InputError(ErrorCode::invalid_value, "--cadence-s", "expected a cadence > 0 s");
   const double nrows_d = std::floor(a.duration_s / a.cadence_s + 1e-9) + 1.0;
-  if (nrows_d > 1e8) throw InputError("invalid_value", "--cadence-s", "more than 1e8 rows requested; lengthen the cadence");
+  if (nrows_d > 1e8) throw InputError(ErrorCode::invalid_value, "--cadence-s", "more than 1e8 rows requested; lengthen the cadence");
   const size_t nrows = static_cast<size_t>(nrows_d);
 
   GeometryOptions opt;

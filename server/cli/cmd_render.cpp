@@ -64,15 +64,15 @@ Eigen::Vector3d parse_vector(const std::string& text, const std::string& flag) {
     try {
       size_t used = 0;
       v.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
+      if (used != item.size()) throw InputError(ErrorCode::invalid_value, flag, "trailing characters");
     } catch (const std::exception&) {
-      throw InputError("invalid_value", flag, "expected three numbers x,y,z, got '" + text + "'");
+      throw InputError(ErrorCode::invalid_value, flag, "expected three numbers x,y,z, got '" + text + "'");
     }
   }
-  if (v.size() != 3) throw InputError("invalid_value", flag, "expected three numbers x,y,z, got '" + text + "'");
+  if (v.size() != 3) throw InputError(ErrorCode::invalid_value, flag, "expected three numbers x,y,z, got '" + text + "'");
   const Eigen::Vector3d d(v[0], v[1], v[2]);
   if (!std::isfinite(d.norm()) || d.norm() == 0.0)
-    throw InputError("invalid_value", flag, "expected a non-zero finite direction, got '" + text + "'");
+    throw InputError(ErrorCode::invalid_value, flag, "expected a non-zero finite direction, got '" + text + "'");
   return d.normalized();
 }
 
@@ -149,17 +149,17 @@ void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
 
 void run(const GlobalOptions& g, const RenderOptions& o) {
   if (!o.scenario.empty()) return run_scenario(g, o);
-  if (!o.epoch.empty()) throw InputError("missing_option", "--epoch", "needs --scenario");
+  if (!o.epoch.empty()) throw InputError(ErrorCode::missing_field, "--epoch", "needs --scenario");
   for (auto [value, flag] : {std::pair{&o.model, "--model"}, {&o.sun_dir, "--sun-dir"}, {&o.obs_dir, "--obs-dir"}})
-    if (value->empty()) throw InputError("missing_option", flag, "required (or give --scenario F [--epoch T])");
+    if (value->empty()) throw InputError(ErrorCode::missing_field, flag, "required (or give --scenario F [--epoch T])");
   if (o.engine != "pathtrace")
-    throw InputError("invalid_value", "--engine", "unknown engine '" + o.engine + "' (available: pathtrace)");
+    throw InputError(ErrorCode::invalid_value, "--engine", "unknown engine '" + o.engine + "' (available: pathtrace)");
   const Eigen::Vector3d sun = parse_vector(o.sun_dir, "--sun-dir");
   const Eigen::Vector3d obs = parse_vector(o.obs_dir, "--obs-dir");
   // The image's orientation is set by the phase plane (Sun direction projected on the image),
   // which (anti)parallel directions leave undefined.
   if (sun.cross(obs).norm() < 1e-9)
-    throw InputError("invalid_value", "--obs-dir", "is parallel to --sun-dir (phase angle 0° or 180°): the phase "
+    throw InputError(ErrorCode::invalid_value, "--obs-dir", "is parallel to --sun-dir (phase angle 0° or 180°): the phase "
                                                    "plane is undefined; tilt one direction slightly");
   RenderSettings s = o.settings;
   s.bands = split(o.bands);
@@ -171,10 +171,10 @@ void run(const GlobalOptions& g, const RenderOptions& o) {
   ViewGeometry view{sun, obs, std::nullopt};
   if (s.earthshine) {
     if (o.earth_dir.empty() || !(o.earth_distance_m > 0.0))
-      throw InputError("missing_value", "--earthshine", "needs --earth-dir and --earth-distance-m");
+      throw InputError(ErrorCode::missing_field, "--earthshine", "needs --earth-dir and --earth-distance-m");
     view.earth = EarthshineGeometry{parse_vector(o.earth_dir, "--earth-dir"), o.earth_distance_m, 6378137.0};
     if (!(o.earth_distance_m > view.earth->earth_radius_m))
-      throw InputError("invalid_value", "--earth-distance-m", "must exceed the Earth radius (6378137 m)");
+      throw InputError(ErrorCode::invalid_value, "--earth-distance-m", "must exceed the Earth radius (6378137 m)");
   }
 
   const MaterialLibrary materials = MaterialLibrary::load_directory(assets_dir(g) + "/materials");

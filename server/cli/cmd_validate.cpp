@@ -49,12 +49,12 @@ Command add_validate_command(CLI::App& app, const GlobalOptions& global) {
                     << ", model " << s.object.model << ", attitude " << s.attitude.model << "\n";
       } catch (const InputError& e) {
         ++bad;
-        report.push_back({{"file", f}, {"valid", false}, {"code", e.code()}, {"pointer", e.where()}, {"message", e.message()}});
+        report.push_back({{"file", f}, {"valid", false}, {"code", std::string(e.code_name())}, {"pointer", e.where()}, {"message", e.message()}});
         if (args->format == "text") std::cerr << "glint: error: " << f << ": " << e.what() << "\n";
       }
     }
     if (args->format == "json") std::cout << report.dump(2) << "\n";
-    if (bad) throw InputError("invalid_scenario", "", std::to_string(bad) + " of " + std::to_string(args->files.size()) + " scenario(s) are invalid");
+    if (bad) throw InputError(ErrorCode::invalid_scenario, "", std::to_string(bad) + " of " + std::to_string(args->files.size()) + " scenario(s) are invalid");
   };
   return {sub, run};
 }

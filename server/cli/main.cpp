@@ -47,8 +47,11 @@ int main(int argc, char** argv) {
     std::cerr << "glint: error: " << e.what() << "\n";
     return 2;
   } catch (const ComputeError& e) {
-    std::cerr << "glint: computation failed (" << e.code() << "): " << e.what() << "\n";
+    std::cerr << "glint: computation failed (" << e.code_name() << "): " << e.what() << "\n";
     return 3;
+  } catch (const InternalError& e) {
+    std::cerr << "glint: internal error (a bug in Glint, please report it): " << e.what() << "\n";
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << "glint: internal error: " << e.what() << "\n";
     return 4;

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "dynamics/core/error.hpp"
+
 namespace glint::server {
 
 const std::vector<std::string>& flag_names() {
@@ -28,7 +30,7 @@ std::uint32_t parse_flags(const std::string& text) {
     const auto& names = flag_names();
     std::size_t i = 0;
     while (i < names.size() && names[i] != name) ++i;
-    if (i == names.size()) throw std::invalid_argument("unknown light-curve flag '" + name + "'");
+    if (i == names.size()) throw InputError(ErrorCode::invalid_value, "flags", "unknown light-curve flag '" + name + "'");
     flags |= 1u << i;
     start = end + 1;
   }

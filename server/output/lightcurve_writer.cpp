@@ -18,7 +18,7 @@ constexpr const char* kFormat = "glint-lightcurve/1";
 
 void open_part(std::ofstream& f, const std::string& path) {
   f.open(path + ".part", std::ios::binary | std::ios::trunc);
-  if (!f) throw InputError("cannot_write", "--out", "cannot create " + path + ".part");
+  if (!f) throw InputError(ErrorCode::io_error, "--out", "cannot create " + path + ".part");
 }
 
 void json_string(std::string& out, const std::string& s) { out += nlohmann::json(s).dump(); }
@@ -33,9 +33,9 @@ LightCurveWriter::LightCurveWriter(LightCurveLayout layout, LightCurveWriterOpti
       columns_(lightcurve_columns(layout_)) {
   std::error_code ec;
   fs::create_directories(dir_, ec);
-  if (ec || !fs::is_directory(dir_)) throw InputError("cannot_write", "--out", "cannot create folder " + dir_);
+  if (ec || !fs::is_directory(dir_)) throw InputError(ErrorCode::io_error, "--out", "cannot create folder " + dir_);
   if (opt_.epoch_decimals < 0 || opt_.epoch_decimals > 9)
-    throw std::logic_error("LightCurveWriter: epoch_decimals must be 0-9");
+    throw InternalError("LightCurveWriter: epoch_decimals must be 0-9");
   if (opt_.write_csv) {
     open_part(csv_, csv_path());
     std::string header;
@@ -68,19 +68,19 @@ LightCurveWriter::~LightCurveWriter() {
 
 void LightCurveWriter::validate(const LightCurveRow& row) const {
   if (row.bands.size() != layout_.bands.size())
-    throw std::logic_error(row_error(row, "expected " + std::to_string(layout_.bands.size()) + " band samples"));
+    throw InternalError(row_error(row, "expected " + std::to_string(layout_.bands.size()) + " band samples"));
   if (row.extra.size() != layout_.extra_columns.size())
-    throw std::logic_error(row_error(row, "expected " + std::to_string(layout_.extra_columns.size()) +
+    throw InternalError(row_error(row, "expected " + std::to_string(layout_.extra_columns.size()) +
                                               " extra values"));
-  if (row.flags & ~kAllFlags) throw std::logic_error(row_error(row, "unknown flag bits"));
+  if (row.flags & ~kAllFlags) throw InternalError(row_error(row, "unknown flag bits"));
   const bool unobservable = (row.flags & kUnobservableFlags) != 0;
   for (std::size_t b = 0; b < row.bands.size(); ++b) {
     const auto& s = row.bands[b];
     if (unobservable && s.mag)
-      throw std::logic_error(row_error(row, "magnitude in band " + layout_.bands[b] + " on an epoch flagged " +
+      throw InternalError(row_error(row, "magnitude in band " + layout_.bands[b] + " on an epoch flagged " +
                                                 format_flags(row.flags & kUnobservableFlags)));
     if (!unobservable && !s.mag)
-      throw std::logic_error(row_error(row, "no magnitude in band " + layout_.bands[b] + " and no reason flag"));
+      throw InternalError(row_error(row, "no magnitude in band " + layout_.bands[b] + " and no reason flag"));
   }
 }
 
@@ -88,9 +88,9 @@ void LightCurveWriter::push(LightCurveRow row) {
   validate(row);
   std::lock_guard<std::mutex> lk(mu_);
   if (aborted_) return;
-  if (finished_) throw std::logic_error("LightCurveWriter: push after finish");
+  if (finished_) throw InternalError("LightCurveWriter: push after finish");
   if (row.index < next_ || pending_.count(row.index))
-    throw std::logic_error(row_error(row, "index pushed twice"));
+    throw InternalError(row_error(row, "index pushed twice"));
   const std::uint64_t index = row.index;
   const std::uint64_t before = next_;
   if (index == next_) {
@@ -204,7 +204,7 @@ void LightCurveWriter::write_row(const LightCurveRow& r) {
   if (opt_.write_csv) csv_ << csv_line(r);
   if (opt_.write_json) json_ << (r.index ? ",\n" : "\n") << json_object(r);
   if ((opt_.write_csv && !csv_) || (opt_.write_json && !json_))
-    throw ComputeError("io_error", "writing the light curve in " + dir_ + " failed (disk full?)");
+    throw ComputeError(ErrorCode::io_error, "writing the light curve in " + dir_ + " failed (disk full?)");
   if (opt_.collect_plot_series) {
     plot_.t_s.push_back(r.t_s);
     for (std::size_t b = 0; b < r.bands.size(); ++b)
@@ -215,24 +215,24 @@ void LightCurveWriter::write_row(const LightCurveRow& r) {
 
 void LightCurveWriter::finish(const nlohmann::json& metadata) {
   std::lock_guard<std::mutex> lk(mu_);
-  if (finished_) throw std::logic_error("LightCurveWriter: finish called twice");
-  if (aborted_) throw std::logic_error("LightCurveWriter: finish after abort");
+  if (finished_) throw InternalError("LightCurveWriter: finish called twice");
+  if (aborted_) throw InternalError("LightCurveWriter: finish after abort");
   if (!pending_.empty())
-    throw std::logic_error("LightCurveWriter: row " + std::to_string(next_) + " never arrived (" +
+    throw InternalError("LightCurveWriter: row " + std::to_string(next_) + " never arrived (" +
                            std::to_string(pending_.size()) + " rows after it are waiting)");
   if (opt_.expected_rows && next_ != *opt_.expected_rows)
-    throw std::logic_error("LightCurveWriter: " + std::to_string(next_) + " rows written, " +
+    throw InternalError("LightCurveWriter: " + std::to_string(next_) + " rows written, " +
                            std::to_string(*opt_.expected_rows) + " expected");
   if (opt_.write_json) json_ << "\n],\n\"metadata\":" << metadata.dump(2) << "}\n";
   for (auto* f : {&csv_, &json_}) {
     if (!f->is_open()) continue;
     f->close();
-    if (!*f) throw ComputeError("io_error", "closing the light curve in " + dir_ + " failed");
+    if (!*f) throw ComputeError(ErrorCode::io_error, "closing the light curve in " + dir_ + " failed");
   }
   auto place = [](const std::string& path) {
     std::error_code ec;
     fs::rename(path + ".part", path, ec);
-    if (ec) throw ComputeError("io_error", "cannot rename " + path + ".part: " + ec.message());
+    if (ec) throw ComputeError(ErrorCode::io_error, "cannot rename " + path + ".part: " + ec.message());
   };
   if (opt_.write_csv) place(csv_path());
   if (opt_.write_json) place(json_path());

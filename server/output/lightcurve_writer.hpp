@@ -36,7 +36,7 @@ struct LightCurveWriterOptions {
 
 class LightCurveWriter {
  public:
-  /// Creates out_dir if needed; throws InputError("cannot_write", "--out", ...) if it cannot.
+  /// Creates out_dir if needed; throws InputError(ErrorCode::io_error, "--out", ...) if it cannot.
   LightCurveWriter(LightCurveLayout layout, LightCurveWriterOptions options);
   /// Without finish(): closes and removes the .part files.
   ~LightCurveWriter();

@@ -7,11 +7,13 @@
 #include <thread>
 #include <vector>
 
+#include "dynamics/core/error.hpp"
+
 namespace glint::server {
 
 void compute_rows_ordered(std::uint64_t n, int threads, LightCurveWriter& writer,
                           const std::function<LightCurveRow(std::uint64_t)>& compute, Progress* progress) {
-  if (threads < 1) throw std::invalid_argument("compute_rows_ordered: threads must be >= 1");
+  if (threads < 1) throw InternalError("compute_rows_ordered: threads must be >= 1");
   std::atomic<std::uint64_t> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr first_error;

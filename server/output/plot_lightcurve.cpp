@@ -88,10 +88,10 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
 PlotImage render_lightcurve_plot(const PlotSeries& s, const PlotOptions& opt) {
   const std::size_t n = s.t_s.size();
   if (s.mag.size() != s.bands.size() || s.flags.size() != n)
-    throw std::invalid_argument("render_lightcurve_plot: series sizes disagree");
+    throw InternalError("render_lightcurve_plot: series sizes disagree");
   for (const auto& m : s.mag)
-    if (m.size() != n) throw std::invalid_argument("render_lightcurve_plot: series sizes disagree");
-  if (opt.width < 400 || opt.height < 300) throw std::invalid_argument("render_lightcurve_plot: image too small");
+    if (m.size() != n) throw InternalError("render_lightcurve_plot: series sizes disagree");
+  if (opt.width < 400 || opt.height < 300) throw InternalError("render_lightcurve_plot: image too small");
 
   PlotImage out;
   out.image = cv::Mat(opt.height, opt.width, CV_8UC3, kWhite);
@@ -122,7 +122,7 @@ PlotImage render_lightcurve_plot(const PlotSeries& s, const PlotOptions& opt) {
   if (unit == "auto") unit = span > 3 * 3600.0 ? "h" : span > 600.0 ? "min" : "s";
   const double unit_s = unit == "h" ? 3600.0 : unit == "min" ? 60.0 : 1.0;
   if (unit != "s" && unit != "min" && unit != "h")
-    throw std::invalid_argument("render_lightcurve_plot: time_unit must be auto, s, min or h");
+    throw InternalError("render_lightcurve_plot: time_unit must be auto, s, min or h");
 
   // Shaded spans: each epoch covers half the gap to its neighbours.
   auto edge = [&](std::size_t i, bool left) {
@@ -240,9 +240,9 @@ void write_lightcurve_png(const PlotSeries& series, const std::string& path, con
   try {
     ok = cv::imwrite(path, p.image);
   } catch (const cv::Exception& e) {
-    throw ComputeError("io_error", "cannot write " + path + ": " + e.what());
+    throw ComputeError(ErrorCode::io_error, "cannot write " + path + ": " + e.what());
   }
-  if (!ok) throw ComputeError("io_error", "cannot write " + path);
+  if (!ok) throw ComputeError(ErrorCode::io_error, "cannot write " + path);
 }
 
 }  // namespace glint::server

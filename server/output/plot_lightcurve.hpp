@@ -39,7 +39,7 @@ struct PlotImage {
 cv::Scalar band_colour(const std::string& band);
 /// Draws the plot. Throws std::invalid_argument for inconsistent series sizes.
 PlotImage render_lightcurve_plot(const PlotSeries& series, const PlotOptions& options = {});
-/// Draws and writes a PNG; throws glint::ComputeError("io_error") if it cannot be written.
+/// Draws and writes a PNG; throws glint::ComputeError(ErrorCode::io_error) if it cannot be written.
 void write_lightcurve_png(const PlotSeries& series, const std::string& path, const PlotOptions& options = {});
 
 /// "Nice" tick positions (1-2-5 steps) covering [lo, hi] with about `target` ticks.

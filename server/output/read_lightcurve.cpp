@@ -28,16 +28,16 @@ double parse_double(const std::string& cell, const std::string& where) {
   double v = 0;
   auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
   if (res.ec != std::errc() || res.ptr != cell.data() + cell.size())
-    throw InputError("invalid_value", where, "expected a number, found '" + cell + "'");
+    throw InputError(ErrorCode::invalid_value, where, "expected a number, found '" + cell + "'");
   return v;
 }
 }  // namespace
 
 PlotSeries read_plot_series_csv(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw InputError("file_not_found", path, "cannot open the light curve");
+  if (!in) throw InputError(ErrorCode::file_not_found, path, "cannot open the light curve");
   std::string line;
-  if (!std::getline(in, line)) throw InputError("invalid_value", path + " line 1", "empty file, expected a header");
+  if (!std::getline(in, line)) throw InputError(ErrorCode::invalid_value, path + " line 1", "empty file, expected a header");
   const auto header = split_csv(line);
   std::size_t t_col = header.size(), flags_col = header.size(), epoch_col = header.size();
   std::vector<std::size_t> mag_cols;
@@ -53,8 +53,8 @@ PlotSeries read_plot_series_csv(const std::string& path) {
     }
   }
   if (t_col == header.size() || flags_col == header.size())
-    throw InputError("missing_field", path + " line 1", "expected columns t_s and flags (a Glint lightcurve.csv)");
-  if (mag_cols.empty()) throw InputError("missing_field", path + " line 1", "no mag_<band> column");
+    throw InputError(ErrorCode::missing_field, path + " line 1", "expected columns t_s and flags (a Glint lightcurve.csv)");
+  if (mag_cols.empty()) throw InputError(ErrorCode::missing_field, path + " line 1", "no mag_<band> column");
   s.mag.resize(mag_cols.size());
   std::size_t line_no = 1;
   while (std::getline(in, line)) {
@@ -63,7 +63,7 @@ PlotSeries read_plot_series_csv(const std::string& path) {
     const auto cells = split_csv(line);
     const std::string where = path + " line " + std::to_string(line_no);
     if (cells.size() != header.size())
-      throw InputError("invalid_value", where,
+      throw InputError(ErrorCode::invalid_value, where,
                        "expected " + std::to_string(header.size()) + " cells, found " + std::to_string(cells.size()));
     if (s.t_s.empty() && epoch_col < cells.size()) s.start_utc = cells[epoch_col];
     s.t_s.push_back(parse_double(cells[t_col], where + " t_s"));
@@ -74,8 +74,8 @@ PlotSeries read_plot_series_csv(const std::string& path) {
     }
     try {
       s.flags.push_back(parse_flags(cells[flags_col]));
-    } catch (const std::invalid_argument& e) {
-      throw InputError("invalid_value", where + " flags", e.what());
+    } catch (const InputError& e) {
+      throw InputError(e.code(), where + " flags", e.message());
     }
   }
   return s;

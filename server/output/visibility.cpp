@@ -3,12 +3,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dynamics/core/error.hpp"
+
 namespace glint::server {
 
 std::uint32_t visibility_flags(double nu, double el_deg, double sun_el_deg, const VisibilityLimits& lim) {
-  if (!(nu >= 0.0 && nu <= 1.0)) throw std::invalid_argument("visibility_flags: sunlit fraction outside [0, 1]");
+  if (!(nu >= 0.0 && nu <= 1.0)) throw InternalError("visibility_flags: sunlit fraction outside [0, 1]");
   if (!std::isfinite(el_deg) || !std::isfinite(sun_el_deg))
-    throw std::invalid_argument("visibility_flags: non-finite elevation");
+    throw InternalError("visibility_flags: non-finite elevation");
   std::uint32_t f = 0;
   if (nu == 0.0) f |= kFlagUmbra;
   else if (nu < 1.0) f |= kFlagPenumbra;
@@ -23,7 +25,7 @@ BandSample make_band_sample(const render::Band& band, const render::PhotometryIn
   BandSample s;
   if (!rendered) {
     if (!(flags & kUnobservableFlags))
-      throw std::invalid_argument("make_band_sample: an observable epoch must be rendered");
+      throw InternalError("make_band_sample: an observable epoch must be rendered");
     return s;
   }
   s.intensity_m2 = in.intensity_m2;

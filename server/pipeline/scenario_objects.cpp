@@ -18,12 +18,12 @@ void apply_articulation(render::Model& model, const std::string& joint_name, con
   if (j < 0) {
     std::string known;
     for (const auto& jt : model.joints) known += (known.empty() ? "" : ", ") + jt.name;
-    throw InputError("unknown_joint", where, "model " + model.name + " has no joint '" + joint_name + "'; its joints: " + (known.empty() ? "none" : known));
+    throw InputError(ErrorCode::unknown_joint, where, "model " + model.name + " has no joint '" + joint_name + "'; its joints: " + (known.empty() ? "none" : known));
   }
   render::Joint& joint = model.joints[j];
   auto check = [&](double a, const std::string& ptr) {
     if (a < joint.min_rad - 1e-12 || a > joint.max_rad + 1e-12)
-      throw InputError("out_of_range", ptr, "angle " + std::to_string(a * 180 / M_PI) + " deg is outside the joint's limits [" +
+      throw InputError(ErrorCode::out_of_range, ptr, "angle " + std::to_string(a * 180 / M_PI) + " deg is outside the joint's limits [" +
                                                std::to_string(joint.min_rad * 180 / M_PI) + ", " + std::to_string(joint.max_rad * 180 / M_PI) + "] deg");
   };
   switch (spec.law) {
@@ -49,7 +49,7 @@ void apply_material(render::Model& model, const std::string& part_name, const st
   if (part == model.parts.end()) {
     std::string known;
     for (const auto& p : model.parts) known += (known.empty() ? "" : ", ") + p.name;
-    throw InputError("unknown_part", "/object/materials/" + part_name, "model " + model.name + " has no part '" + part_name + "'; its parts: " + known);
+    throw InputError(ErrorCode::unknown_part, "/object/materials/" + part_name, "model " + model.name + " has no part '" + part_name + "'; its parts: " + known);
   }
   auto it = std::find(model.materials.begin(), model.materials.end(), material);
   std::uint16_t index = static_cast<std::uint16_t>(it - model.materials.begin());

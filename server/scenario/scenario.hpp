@@ -104,7 +104,7 @@ struct Scenario {
 Scenario parse_scenario(const nlohmann::json& document);
 /// Reads a file (JSON syntax errors name line and column) and parses it.
 Scenario load_scenario_file(const std::string& path);
-/// Parses JSON text; syntax errors become InputError("invalid_json").
+/// Parses JSON text; syntax errors become InputError(ErrorCode::invalid_json).
 nlohmann::json parse_json_text(const std::string& text, const std::string& origin);
 
 /// Upper bound on epochs in one scenario (memory and time guard; surveys split larger work).

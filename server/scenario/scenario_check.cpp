@@ -25,7 +25,7 @@ void check_orbit(const OrbitSpec& orbit) {
   } catch (const InputError& e) {
     rethrow_at(e, "/orbit/tle");
   } catch (const ComputeError& e) {
-    throw InputError("invalid_tle", "/orbit/tle", std::string("SGP4 cannot initialise these elements: ") + e.what());
+    throw InputError(ErrorCode::invalid_tle, "/orbit/tle", std::string("SGP4 cannot initialise these elements: ") + e.what());
   }
 }
 

@@ -25,12 +25,12 @@ ArticulationSpec parse_articulation(JsonReader r) {
     a.law = ArticulationSpec::Law::table;
     a.table_t_s = r.get_numbers("t_s", 0, Range::non_negative());
     std::vector<double> deg = r.get_numbers("angle_deg", 0, Range::closed(-360.0, 360.0));
-    if (a.table_t_s.size() < 2) r.fail("t_s", "out_of_range", "a table needs at least 2 entries");
+    if (a.table_t_s.size() < 2) r.fail("t_s", ErrorCode::out_of_range, "a table needs at least 2 entries");
     if (deg.size() != a.table_t_s.size())
-      r.fail("angle_deg", "size_mismatch", "expected " + std::to_string(a.table_t_s.size()) + " angles (one per t_s entry), found " + std::to_string(deg.size()));
+      r.fail("angle_deg", ErrorCode::inconsistent, "expected " + std::to_string(a.table_t_s.size()) + " angles (one per t_s entry), found " + std::to_string(deg.size()));
     for (size_t i = 1; i < a.table_t_s.size(); ++i)
       if (!(a.table_t_s[i] > a.table_t_s[i - 1]))
-        throw InputError("not_increasing", r.at("t_s") + "/" + std::to_string(i), "times must increase strictly");
+        throw InputError(ErrorCode::not_increasing, r.at("t_s") + "/" + std::to_string(i), "times must increase strictly");
     for (double d : deg) a.table_angle_rad.push_back(d * kDeg);
   }
   r.finish();
@@ -40,27 +40,27 @@ ArticulationSpec parse_articulation(JsonReader r) {
 Eigen::Matrix3d parse_inertia(JsonReader& r, const std::string& key) {
   const auto& v = r.raw(key);
   std::string p = r.at(key);
-  if (!v.is_array() || v.size() != 3) throw InputError("wrong_type", p, "expected a 3x3 array of numbers [kg m^2], found " + json_excerpt(v));
+  if (!v.is_array() || v.size() != 3) throw InputError(ErrorCode::wrong_type, p, "expected a 3x3 array of numbers [kg m^2], found " + json_excerpt(v));
   Eigen::Matrix3d m;
   for (int i = 0; i < 3; ++i) {
-    if (!v[i].is_array() || v[i].size() != 3) throw InputError("wrong_type", p + "/" + std::to_string(i), "expected a row of 3 numbers, found " + json_excerpt(v[i]));
+    if (!v[i].is_array() || v[i].size() != 3) throw InputError(ErrorCode::wrong_type, p + "/" + std::to_string(i), "expected a row of 3 numbers, found " + json_excerpt(v[i]));
     for (int j = 0; j < 3; ++j) m(i, j) = checked_number(v[i][j], p + "/" + std::to_string(i) + "/" + std::to_string(j), {});
   }
   if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-9 * m.cwiseAbs().maxCoeff())
-    throw InputError("invalid_inertia", p, "inertia tensor must be symmetric");
+    throw InputError(ErrorCode::invalid_inertia, p, "inertia tensor must be symmetric");
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(m);
   Eigen::Vector3d ev = es.eigenvalues();
-  if (!(ev.minCoeff() > 0.0)) throw InputError("invalid_inertia", p, "inertia tensor must be positive definite (eigenvalues must be > 0)");
+  if (!(ev.minCoeff() > 0.0)) throw InputError(ErrorCode::invalid_inertia, p, "inertia tensor must be positive definite (eigenvalues must be > 0)");
   // Triangle inequality of principal moments: any real mass distribution obeys it.
   if (ev(0) + ev(1) < ev(2) * (1.0 - 1e-12))
-    throw InputError("invalid_inertia", p, "principal moments violate I1 + I2 >= I3; no rigid body has this inertia");
+    throw InputError(ErrorCode::invalid_inertia, p, "principal moments violate I1 + I2 >= I3; no rigid body has this inertia");
   return m;
 }
 
 ObjectSpec parse_object(JsonReader r) {
   ObjectSpec o;
   o.model = r.get_string("model");
-  if (o.model.empty()) r.fail("model", "invalid_value", "expected a model name (see `glint models`)");
+  if (o.model.empty()) r.fail("model", ErrorCode::invalid_value, "expected a model name (see `glint models`)");
   if (auto art = r.opt_object("articulation")) {
     const auto& raw = r.raw("articulation");
     for (auto it = raw.begin(); it != raw.end(); ++it) o.articulation[it.key()] = parse_articulation(art->object(it.key()));
@@ -71,7 +71,7 @@ ObjectSpec parse_object(JsonReader r) {
     require_object(m, r.at("materials"));
     for (auto it = m.begin(); it != m.end(); ++it) {
       if (!it.value().is_string())
-        throw InputError("wrong_type", json_pointer_append(r.at("materials"), it.key()), "expected a material name, found " + json_excerpt(it.value()));
+        throw InputError(ErrorCode::wrong_type, json_pointer_append(r.at("materials"), it.key()), "expected a material name, found " + json_excerpt(it.value()));
       o.material_overrides[it.key()] = it.value().get<std::string>();
     }
   }
@@ -86,7 +86,7 @@ OrbitSpec parse_orbit(JsonReader r) {
   if (kind == "tle") {
     o.kind = OrbitSpec::Kind::tle;
     o.tle_lines = r.get_strings("tle", 2);
-    if (o.tle_lines.size() > 3) r.fail("tle", "out_of_range", "expected 2 lines (or 3 with a name line), found " + std::to_string(o.tle_lines.size()));
+    if (o.tle_lines.size() > 3) r.fail("tle", ErrorCode::out_of_range, "expected 2 lines (or 3 with a name line), found " + std::to_string(o.tle_lines.size()));
   } else {
     o.kind = OrbitSpec::Kind::state;
     JsonReader s = r.object("state");
@@ -95,8 +95,8 @@ OrbitSpec parse_orbit(JsonReader r) {
     auto vv = s.get_numbers("v_gcrs_mps", 3);
     o.r_gcrs_m = {rv[0], rv[1], rv[2]};
     o.v_gcrs_mps = {vv[0], vv[1], vv[2]};
-    if (o.r_gcrs_m.norm() < 6.3e6) s.fail("r_gcrs_m", "out_of_range", "position is inside the Earth (|r| < 6300 km); units are metres");
-    if (o.v_gcrs_mps.norm() <= 0.0) s.fail("v_gcrs_mps", "out_of_range", "velocity must be non-zero; units are m/s");
+    if (o.r_gcrs_m.norm() < 6.3e6) s.fail("r_gcrs_m", ErrorCode::out_of_range, "position is inside the Earth (|r| < 6300 km); units are metres");
+    if (o.v_gcrs_mps.norm() <= 0.0) s.fail("v_gcrs_mps", ErrorCode::out_of_range, "velocity must be non-zero; units are m/s");
     s.finish();
   }
   r.finish();
@@ -108,9 +108,9 @@ ObserverSpec parse_observer(JsonReader r) {
   if (r.has("site")) {
     o.site = r.get_string("site");
     for (const char* k : {"lat_deg", "lon_deg", "alt_m"})
-      if (r.has(k)) r.fail(k, "conflicting_fields", "give either \"site\" or lat_deg/lon_deg/alt_m, not both");
+      if (r.has(k)) r.fail(k, ErrorCode::conflicting_fields, "give either \"site\" or lat_deg/lon_deg/alt_m, not both");
   } else {
-    if (!r.has("lat_deg") && !r.has("lon_deg")) r.fail("", "missing_field", "expected \"site\" or \"lat_deg\", \"lon_deg\" (and optional \"alt_m\")");
+    if (!r.has("lat_deg") && !r.has("lon_deg")) r.fail("", ErrorCode::missing_field, "expected \"site\" or \"lat_deg\", \"lon_deg\" (and optional \"alt_m\")");
     o.lat_deg = r.get_number("lat_deg", Range::closed(-90.0, 90.0));
     o.lon_deg = r.get_number("lon_deg", Range::closed(-180.0, 360.0));
     o.alt_m = r.get_number_or("alt_m", 0.0, Range::closed(-500.0, 10000.0));
@@ -123,15 +123,15 @@ TimeSpec parse_time(JsonReader r) {
   TimeSpec t;
   if (r.has("epochs_utc")) {
     for (const char* k : {"start_utc", "duration_s", "cadence_s"})
-      if (r.has(k)) r.fail(k, "conflicting_fields", "give either \"epochs_utc\" or start_utc/duration_s/cadence_s, not both");
+      if (r.has(k)) r.fail(k, ErrorCode::conflicting_fields, "give either \"epochs_utc\" or start_utc/duration_s/cadence_s, not both");
     auto list = r.get_strings("epochs_utc", 1);
-    if (list.size() > kMaxEpochs) r.fail("epochs_utc", "out_of_range", "at most " + std::to_string(kMaxEpochs) + " epochs");
+    if (list.size() > kMaxEpochs) r.fail("epochs_utc", ErrorCode::out_of_range, "at most " + std::to_string(kMaxEpochs) + " epochs");
     t.start = parse_iso8601_utc(list[0], r.at("epochs_utc") + "/0");
     t.offsets_s.push_back(0.0);
     for (size_t i = 1; i < list.size(); ++i) {
       std::string p = r.at("epochs_utc") + "/" + std::to_string(i);
       double dt = parse_iso8601_utc(list[i], p) - t.start;
-      if (!(dt > t.offsets_s.back())) throw InputError("not_increasing", p, "epochs must increase strictly, found \"" + list[i] + "\"");
+      if (!(dt > t.offsets_s.back())) throw InputError(ErrorCode::not_increasing, p, "epochs must increase strictly, found \"" + list[i] + "\"");
       t.offsets_s.push_back(dt);
     }
   } else {
@@ -139,22 +139,22 @@ TimeSpec parse_time(JsonReader r) {
     double duration = r.get_number("duration_s", Range::closed(0.0, 1e9));
     double cadence = r.get_number("cadence_s", Range::positive());
     if (cadence > duration && duration > 0.0)
-      r.fail("cadence_s", "inconsistent", "cadence_s (" + json_excerpt(cadence) + ") must not exceed duration_s (" + json_excerpt(duration) + ")");
+      r.fail("cadence_s", ErrorCode::inconsistent, "cadence_s (" + json_excerpt(cadence) + ") must not exceed duration_s (" + json_excerpt(duration) + ")");
     double n = std::floor(duration / cadence + 1e-9) + 1.0;
     if (n > static_cast<double>(kMaxEpochs))
-      r.fail("cadence_s", "out_of_range", "duration_s / cadence_s gives " + json_excerpt(n) + " epochs; at most " + std::to_string(kMaxEpochs));
+      r.fail("cadence_s", ErrorCode::out_of_range, "duration_s / cadence_s gives " + json_excerpt(n) + " epochs; at most " + std::to_string(kMaxEpochs));
     // Offsets as i * cadence (not accumulated) so long grids do not drift.
     for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) t.offsets_s.push_back(static_cast<double>(i) * cadence);
   }
   t.exposure_s = r.get_number_or("exposure_s", 0.0, Range::closed(0.0, 3600.0));
   t.exposure_samples = static_cast<int>(r.opt_int("exposure_samples", 1, 1000).value_or(0));
   if (t.exposure_samples > 0 && t.exposure_s == 0.0)
-    r.fail("exposure_samples", "inconsistent", "exposure_samples needs exposure_s > 0");
+    r.fail("exposure_samples", ErrorCode::inconsistent, "exposure_samples needs exposure_s > 0");
   if (t.offsets_s.size() > 1) {
     double min_gap = 1e300;
     for (size_t i = 1; i < t.offsets_s.size(); ++i) min_gap = std::min(min_gap, t.offsets_s[i] - t.offsets_s[i - 1]);
     if (t.exposure_s > min_gap * (1.0 + 1e-12))
-      r.fail("exposure_s", "inconsistent", "exposure_s (" + json_excerpt(t.exposure_s) + ") is longer than the spacing of the epochs (" + json_excerpt(min_gap) + " s); exposures would overlap");
+      r.fail("exposure_s", ErrorCode::inconsistent, "exposure_s (" + json_excerpt(t.exposure_s) + ") is longer than the spacing of the epochs (" + json_excerpt(min_gap) + " s); exposures would overlap");
   }
   r.finish();
   return t;
@@ -174,13 +174,13 @@ RenderSpec parse_render(JsonReader r) {
     s.bands = r.get_strings("bands", 1);
     for (size_t i = 0; i < s.bands.size(); ++i)
       for (size_t j = 0; j < i; ++j)
-        if (s.bands[i] == s.bands[j]) throw InputError("duplicate", r.at("bands") + "/" + std::to_string(i), "band \"" + s.bands[i] + "\" is listed twice");
+        if (s.bands[i] == s.bands[j]) throw InputError(ErrorCode::duplicate, r.at("bands") + "/" + std::to_string(i), "band \"" + s.bands[i] + "\" is listed twice");
   }
   s.spp = static_cast<int>(r.opt_int("spp", 2, 1 << 20).value_or(s.spp));
   s.target_rel_noise = r.get_number_or("target_noise", 0.0, Range{0.0, 1.0, true, true});
   s.max_spp = static_cast<int>(r.opt_int("max_spp", 1, 1 << 24).value_or(s.max_spp));
   if (s.target_rel_noise > 0.0 && s.max_spp < s.spp)
-    r.fail("max_spp", "inconsistent", "max_spp (" + std::to_string(s.max_spp) + ") must be >= spp (" + std::to_string(s.spp) + ")");
+    r.fail("max_spp", ErrorCode::inconsistent, "max_spp (" + std::to_string(s.max_spp) + ") must be >= spp (" + std::to_string(s.spp) + ")");
   s.max_depth = static_cast<int>(r.opt_int("max_depth", 1, 64).value_or(s.max_depth));
   s.resolution = static_cast<int>(r.opt_int("resolution", 4, 8192).value_or(s.resolution));
   s.seed = static_cast<std::uint64_t>(r.opt_int("seed", 0, INT64_MAX).value_or(1));
@@ -215,7 +215,7 @@ Scenario parse_scenario(const nlohmann::json& doc) {
   Scenario s;
   std::string schema = r.get_string("schema");
   if (schema != kScenarioSchema)
-    r.fail("schema", "unsupported_schema", std::string("expected \"") + kScenarioSchema + "\", found \"" + schema + "\"");
+    r.fail("schema", ErrorCode::unsupported_format, std::string("expected \"") + kScenarioSchema + "\", found \"" + schema + "\"");
   s.name = r.opt_string("name").value_or("");
   s.description = r.opt_string("description").value_or("");
   s.object = parse_object(r.object("object"));
@@ -242,17 +242,17 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& origi
     }
     std::string what = e.what();
     auto pos = what.find("syntax error");
-    throw InputError("invalid_json", origin + ":" + std::to_string(line) + ":" + std::to_string(col),
+    throw InputError(ErrorCode::invalid_json, origin + ":" + std::to_string(line) + ":" + std::to_string(col),
                      "not valid JSON (" + (pos == std::string::npos ? what : what.substr(pos)) + ")");
   } catch (const nlohmann::json::exception& e) {
     // e.g. a number too large for a double (found by fuzzing: tests/fuzz/regressions/scenario/)
-    throw InputError("invalid_json", origin, std::string("not valid JSON (") + e.what() + ")");
+    throw InputError(ErrorCode::invalid_json, origin, std::string("not valid JSON (") + e.what() + ")");
   }
 }
 
 Scenario load_scenario_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("file_not_found", path, "cannot open the scenario file");
+  if (!in) throw InputError(ErrorCode::file_not_found, path, "cannot open the scenario file");
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_scenario(parse_json_text(ss.str(), path));

@@ -203,7 +203,7 @@ TEST_CASE("Sgp4Error carries the typed code", "[sgp4]") {
     } catch (const Sgp4Error& e) {
       CHECK(e.code_number() == 6);
       CHECK(e.status() == Sgp4Status::decayed);
-      CHECK(e.code() == "sgp4_decayed");
+      CHECK(e.code() == glint::ErrorCode::sgp4_decayed);
     }
   }
 }

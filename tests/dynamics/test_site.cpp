@@ -40,7 +40,7 @@ TEST_CASE("site list has the photometry observatories and rejects unknown names"
     find_site(GLINT_ASSETS_DIR, "Mauna Kea");
     FAIL("expected InputError");
   } catch (const InputError& e) {
-    CHECK(e.code() == "unknown_site");
+    CHECK(e.code() == glint::ErrorCode::unknown_site);
     CHECK(std::string(e.what()).find("Zimmerwald") != std::string::npos);
   }
 }

@@ -28,7 +28,7 @@ std::string error_of(const std::vector<std::string>& lines) {
   try {
     parse_tle(lines);
   } catch (const InputError& e) {
-    CHECK(e.code() == "invalid_tle");
+    CHECK(e.code() == glint::ErrorCode::invalid_tle);
     return e.what();
   }
   return "";

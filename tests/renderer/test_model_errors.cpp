@@ -50,7 +50,7 @@ void expect_error(const std::string& tag, const std::string& json, const std::st
   } catch (const glint::InputError& e) {
     INFO(e.what());
     CHECK(e.where().find(where_part) != std::string::npos);
-    CHECK(e.code() == code);
+    CHECK(e.code_name() == code);
   }
 }
 
@@ -65,24 +65,24 @@ TEST_CASE("a good synthetic descriptor loads", "[model]") {
 TEST_CASE("bad descriptors name the offending item", "[model]") {
   expect_error("parent", replace(kGood, "\"parent\": \"a\"", "\"parent\": \"zz\""), "/parts/1/parent", "unknown_part");
   expect_error("child", replace(kGood, "\"child\": \"b\"", "\"child\": \"q\""), "/joints/0/child", "unknown_part");
-  expect_error("axis", replace(kGood, "\"axis\": [0, 0, 1]", "\"axis\": [0, 0, 2]"), "/joints/0/axis", "not_unit");
+  expect_error("axis", replace(kGood, "\"axis\": [0, 0, 1]", "\"axis\": [0, 0, 2]"), "/joints/0/axis", "invalid_value");
   expect_error("spd", replace(kGood, "[[1, 0, 0], [0, 1, 0], [0, 0, 1]]", "[[1, 0, 0], [0, -1, 0], [0, 0, 1]]"),
-               "/mass/inertia_kgm2", "not_positive_definite");
+               "/mass/inertia_kgm2", "invalid_inertia");
   expect_error("sym", replace(kGood, "[[1, 0, 0], [0, 1, 0], [0, 0, 1]]", "[[1, 0.5, 0], [0, 1, 0], [0, 0, 1]]"),
-               "/mass/inertia_kgm2", "not_symmetric");
+               "/mass/inertia_kgm2", "invalid_inertia");
   expect_error("mesh", replace(kGood, "\"mesh\": \"cube.obj\"", "\"mesh\": \"nope.obj\""), "/parts/0/mesh", "file_not_found");
   expect_error("optical", replace(kGood, "\"material\": \"lambert50\"}", "\"material\": \"unobtainium\"}"),
                "/parts/0/material", "unknown_material");
   expect_error("unknown_key", replace(kGood, "\"name\": \"t\"", "\"name\": \"t\", \"colour\": 3"), "colour", "unknown_field");
   expect_error("default", replace(kGood, "\"default_deg\": 0", "\"default_deg\": 100"), "/joints/0/default_deg", "out_of_range");
   // degenerate triangle: the last face repeats a collinear triple
-  expect_error("degenerate", kGood, "/parts/0/mesh", "degenerate_triangle", std::string(kCube) + "v 2 0 0\nf 1 2 9\n");
+  expect_error("degenerate", kGood, "/parts/0/mesh", "invalid_mesh", std::string(kCube) + "v 2 0 0\nf 1 2 9\n");
   // a closed part with a missing face is not watertight
   std::string open = kCube;
   open = replace(open, "f 4 5 8\n", "");
-  expect_error("open", kGood, "/parts/0/mesh", "not_watertight", open);
+  expect_error("open", kGood, "/parts/0/mesh", "invalid_mesh", open);
   // inverted cube: inward normals
-  expect_error("inward", kGood, "/parts/0/mesh", "inward_normals",
+  expect_error("inward", kGood, "/parts/0/mesh", "invalid_mesh",
                "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
                "f 1 2 3\nf 1 3 4\nf 5 7 6\nf 5 8 7\nf 1 6 2\nf 1 5 6\nf 2 7 3\nf 2 6 7\nf 3 8 4\nf 3 7 8\nf 4 5 1\nf 4 8 5\n");
   expect_error("format", replace(kGood, "glint.model/1", "glint.model/9"), "/format", "unsupported_format");

@@ -40,7 +40,7 @@ TEST_CASE("every joint moves within its limits and rejects angles outside", "[mo
         FAIL("out-of-limit angle accepted");
       } catch (const glint::InputError& e) {
         CHECK(e.where() == m.joints[j].name);
-        CHECK(e.code() == "joint_out_of_range");
+        CHECK(e.code() == glint::ErrorCode::out_of_range);
       }
       q[j] = m.joints[j].min_rad - 0.5 * kDeg;
       CHECK_THROWS_AS(pose_model(m, q), glint::InputError);

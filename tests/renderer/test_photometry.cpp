@@ -62,7 +62,7 @@ TEST_CASE("Unknown band is an InputError listing the known ones", "[photometry]"
     find_band(bands(), "H", "/bands/1");
     FAIL("no throw");
   } catch (const InputError& e) {
-    CHECK(e.code() == "unknown_band");
+    CHECK(e.code() == glint::ErrorCode::unknown_band);
     CHECK(e.where() == "/bands/1");
     CHECK(std::string(e.message()).find("U, B, V, R, I, g, r, i, z, clear") != std::string::npos);
   }
@@ -180,19 +180,19 @@ TEST_CASE("Invalid photometry inputs are rejected", "[photometry]") {
   ok.range_m = 1e7;
   auto bad = ok;
   bad.range_m = 0.0;
-  CHECK_THROWS_AS(apparent_magnitude(v, bad), std::invalid_argument);
+  CHECK_THROWS_AS(apparent_magnitude(v, bad), glint::InternalError);
   bad = ok;
   bad.intensity_m2 = -1.0;
-  CHECK_THROWS_AS(apparent_magnitude(v, bad), std::invalid_argument);
+  CHECK_THROWS_AS(apparent_magnitude(v, bad), glint::InternalError);
   bad = ok;
   bad.sunlit_fraction = 1.5;
-  CHECK_THROWS_AS(apparent_magnitude(v, bad), std::invalid_argument);
+  CHECK_THROWS_AS(apparent_magnitude(v, bad), glint::InternalError);
   bad = ok;
   bad.airmass = 0.9;
-  CHECK_THROWS_AS(apparent_magnitude(v, bad), std::invalid_argument);
+  CHECK_THROWS_AS(apparent_magnitude(v, bad), glint::InternalError);
   bad = ok;
   bad.intensity_m2 = std::nan("");
-  CHECK_THROWS_AS(apparent_magnitude(v, bad), std::invalid_argument);
+  CHECK_THROWS_AS(apparent_magnitude(v, bad), glint::InternalError);
 }
 
 TEST_CASE("Band loader errors name the file", "[photometry]") {

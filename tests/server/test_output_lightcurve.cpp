@@ -146,7 +146,7 @@ TEST_CASE("Flags vocabulary formats and parses", "[output]") {
   CHECK(format_flags(kFlagUmbra | kFlagBelowHorizon | kFlagDaylight) == "umbra;below_horizon;daylight");
   CHECK(parse_flags("umbra;below_horizon;daylight") == (kFlagUmbra | kFlagBelowHorizon | kFlagDaylight));
   for (std::uint32_t f = 0; f <= kAllFlags; ++f) REQUIRE(parse_flags(format_flags(f)) == f);
-  CHECK_THROWS_AS(parse_flags("cloudy"), std::invalid_argument);
+  CHECK_THROWS_AS(parse_flags("cloudy"), glint::InputError);
 }
 
 TEST_CASE("Rows pushed out of order from 4 threads give byte-identical files", "[output]") {
@@ -307,20 +307,20 @@ TEST_CASE("Rows that break the output contract are refused", "[output]") {
   LightCurveWriter w(layout(), {d, true, true, false, std::nullopt, 3});
   auto r = make_row(1);  // observable
   r.bands[0].mag.reset();
-  CHECK_THROWS_AS(w.push(r), std::logic_error);  // missing magnitude without a reason
+  CHECK_THROWS_AS(w.push(r), glint::InternalError);  // missing magnitude without a reason
   r = make_row(7);                                // umbra
   r.bands[1].mag = 12.0;
-  CHECK_THROWS_AS(w.push(r), std::logic_error);  // magnitude on an unobservable epoch
+  CHECK_THROWS_AS(w.push(r), glint::InternalError);  // magnitude on an unobservable epoch
   r = make_row(1);
   r.bands.pop_back();
-  CHECK_THROWS_AS(w.push(r), std::logic_error);
+  CHECK_THROWS_AS(w.push(r), glint::InternalError);
   r = make_row(1);
   r.extra.clear();
-  CHECK_THROWS_AS(w.push(r), std::logic_error);
+  CHECK_THROWS_AS(w.push(r), glint::InternalError);
   w.push(make_row(0));
-  CHECK_THROWS_AS(w.push(make_row(0)), std::logic_error);  // duplicate
+  CHECK_THROWS_AS(w.push(make_row(0)), glint::InternalError);  // duplicate
   w.push(make_row(2));
-  CHECK_THROWS_AS(w.finish(metadata()), std::logic_error);  // row 1 never arrived
+  CHECK_THROWS_AS(w.finish(metadata()), glint::InternalError);  // row 1 never arrived
 }
 
 TEST_CASE("An unfinished writer leaves no files behind", "[output]") {
@@ -383,7 +383,7 @@ TEST_CASE("compute_rows_ordered: a failing epoch stops the run and leaves no fil
     // Rows after the failed one can never be written (the files stay in epoch order); rows
     // before it may or may not have reached the writer when the abort came (thread timing).
     CHECK(w.rows_written() <= 10);
-    CHECK_THROWS_AS(w.finish(metadata()), std::logic_error);
+    CHECK_THROWS_AS(w.finish(metadata()), glint::InternalError);
   }
   CHECK_FALSE(fs::exists(d + "/lightcurve.csv"));
   CHECK_FALSE(fs::exists(d + "/lightcurve.csv.part"));

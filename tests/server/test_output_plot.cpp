@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "dynamics/core/error.hpp"
 #include "server/output/lightcurve_row.hpp"
 #include "server/output/plot_lightcurve.hpp"
 
@@ -96,5 +97,5 @@ TEST_CASE("A plot with no observable epoch still draws", "[plot]") {
   PlotImage p = render_lightcurve_plot(s);
   CHECK(p.image.cols == 1200);
   s.flags.pop_back();
-  CHECK_THROWS_AS(render_lightcurve_plot(s), std::invalid_argument);
+  CHECK_THROWS_AS(render_lightcurve_plot(s), glint::InternalError);
 }

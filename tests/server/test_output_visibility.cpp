@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dynamics/core/error.hpp"
 #include "renderer/photometry/band.hpp"
 #include "server/output/visibility.hpp"
 
@@ -23,8 +24,8 @@ TEST_CASE("Visibility flags follow the documented vocabulary", "[output]") {
   CHECK(visibility_flags(1.0, 40.0, -11.9, lim) == kFlagDaylight);
   CHECK(visibility_flags(1.0, 40.0, -12.0, lim) == 0u);  // at the limit: still night
   CHECK(format_flags(visibility_flags(0.0, -5.0, 3.0, lim)) == "umbra;below_horizon;daylight");
-  CHECK_THROWS_AS(visibility_flags(1.1, 40.0, -30.0, lim), std::invalid_argument);
-  CHECK_THROWS_AS(visibility_flags(1.0, std::nan(""), -30.0, lim), std::invalid_argument);
+  CHECK_THROWS_AS(visibility_flags(1.1, 40.0, -30.0, lim), glint::InternalError);
+  CHECK_THROWS_AS(visibility_flags(1.0, std::nan(""), -30.0, lim), glint::InternalError);
 }
 
 TEST_CASE("Band samples: magnitude when observable, empty with a reason otherwise", "[output]") {
@@ -65,5 +66,5 @@ TEST_CASE("Band samples: magnitude when observable, empty with a reason otherwis
   CHECK_FALSE(s.mag);
   CHECK_FALSE(s.intensity_m2);
   flags = 0;
-  CHECK_THROWS_AS(make_band_sample(v, in, false, flags), std::invalid_argument);
+  CHECK_THROWS_AS(make_band_sample(v, in, false, flags), glint::InternalError);
 }

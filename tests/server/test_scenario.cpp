@@ -85,7 +85,7 @@ TEST_CASE("JSON syntax errors give line and column", "[scenario]") {
     parse_json_text("{\n  \"a\": 1,\n  \"b\": ]\n}", "x.json");
     FAIL("no error");
   } catch (const InputError& e) {
-    CHECK(e.code() == "invalid_json");
+    CHECK(e.code() == glint::ErrorCode::invalid_json);
     CHECK(e.where() == "x.json:3:8");
   }
 }
