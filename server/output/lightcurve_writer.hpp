@@ -38,14 +38,14 @@ struct LightCurveWriterOptions {
 
 class LightCurveWriter final : public RowSink {
  public:
-  /// Creates out_dir if needed; throws InputError("cannot_write", <the folder or file>, ...) if it cannot.
+  /// Creates out_dir if needed; throws InputError(ErrorCode::io_error, <the folder or file>, ...) if it cannot.
   LightCurveWriter(LightCurveLayout layout, LightCurveWriterOptions options);
   /// Without finish(): closes and removes the .part files.
   ~LightCurveWriter() override;
   LightCurveWriter(const LightCurveWriter&) = delete;
   LightCurveWriter& operator=(const LightCurveWriter&) = delete;
 
-  /// Thread-safe. Throws std::logic_error for a row that breaks the contract (check_row, or a
+  /// Thread-safe. Throws InternalError for a row that breaks the contract (check_row, or a
   /// duplicate or already written index).
   void push(LightCurveRow row) override;
   /// Blocks until row `index` is within reorder_capacity of the oldest unwritten row (or the
@@ -57,7 +57,7 @@ class LightCurveWriter final : public RowSink {
   void abort() noexcept override;
 
   /// Writes `metadata` as the "metadata" member of lightcurve.json (see make_run_metadata),
-  /// closes the files and renames them into place. Throws std::logic_error if rows are missing.
+  /// closes the files and renames them into place. Throws InternalError if rows are missing.
   void finish(const nlohmann::json& metadata) override;
 
   const LightCurveLayout& layout() const { return layout_; }

@@ -26,11 +26,11 @@ class SeriesSink final : public RowSink {
   /// A series of `rows` epochs of `layout`.
   SeriesSink(const LightCurveLayout& layout, std::uint64_t rows);
 
-  /// Thread-safe. std::logic_error for a row breaking the contract (check_row), an index out of
+  /// Thread-safe. InternalError for a row breaking the contract (check_row), an index out of
   /// range or pushed twice. Ignored after abort().
   void push(LightCurveRow row) override;
   void abort() noexcept override;
-  /// std::logic_error if a row is missing or after abort().
+  /// InternalError if a row is missing or after abort().
   void finish(const nlohmann::json& metadata) override;
 
   bool finished() const;

@@ -50,7 +50,7 @@ class Simulation {
   /// Checks the scenario's references and builds everything, assets included; InputError for bad input.
   Simulation(const Scenario& scenario, const SimulationOptions& options);
   /// One curve over shared assets built from the same /object and /render sections
-  /// (std::invalid_argument otherwise); checks and builds only the per-curve state.
+  /// (InternalError otherwise); checks and builds only the per-curve state.
   Simulation(const Scenario& scenario, std::shared_ptr<const ObjectAssets> assets, const SimulationOptions& options);
   ~Simulation();
   Simulation(const Simulation&) = delete;
