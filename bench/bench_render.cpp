@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "renderer/integrator/path_tracer.hpp"
+#include "renderer/model/articulation.hpp"
 #include "renderer/sampling/hash.hpp"
 #include "renderer/scene/model_source.hpp"
 
@@ -93,7 +94,7 @@ int main(int argc, char** argv) {
   const PathTracer fixed(model, lib, s);
   std::printf("model %s: %zu parts, %zu triangles; load + BVH build %.1f ms; scene memory %.2f MB\n", name.c_str(),
               model.parts.size(), tris, 1e3 * seconds_since(t_load), fixed.scene().memory_bytes() / 1e6);
-  const Pose pose = default_pose(model);
+  const Pose pose = pose_model(model);
 
   raw_embree(fixed, pose, threads);
 

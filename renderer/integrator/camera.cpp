@@ -6,7 +6,7 @@
 
 namespace glint::render {
 
-OrthoCamera OrthoCamera::fit(const SceneModel& model, const PosedScene& scene, const Eigen::Vector3d& obs_dir,
+OrthoCamera OrthoCamera::fit(const Model& model, const Pose& pose, const Eigen::Vector3d& obs_dir,
                              const Eigen::Vector3d& sun_dir, int resolution) {
   OrthoCamera c;
   c.w = obs_dir.normalized();
@@ -18,8 +18,8 @@ OrthoCamera OrthoCamera::fit(const SceneModel& model, const PosedScene& scene, c
 
   constexpr double inf = std::numeric_limits<double>::infinity();
   double umin = inf, umax = -inf, vmin = inf, vmax = -inf, wmax = -inf, rmax = 0.0;
-  for (size_t p = 0; p < model.parts().size(); ++p) {
-    const Eigen::Isometry3d& x = scene.body_from_part(static_cast<int>(p));
+  for (size_t p = 0; p < model.parts.size(); ++p) {
+    const Eigen::Isometry3d& x = pose.body_from_part[p];
     // Project through the part's transform once: coordinates = A * v_part + b.
     const Eigen::Matrix3d rot = x.linear();
     Eigen::Matrix3f a;
@@ -29,18 +29,21 @@ OrthoCamera OrthoCamera::fit(const SceneModel& model, const PosedScene& scene, c
     const Eigen::Vector3d t = x.translation();
     const Eigen::Vector3d b(t.dot(c.u), t.dot(c.v), t.dot(c.w));
     // float projection of every vertex (the hot part for big meshes), then the part offset
-    float fu0 = 1e30f, fu1 = -1e30f, fv0 = 1e30f, fv1 = -1e30f, fw1 = -1e30f;
-    for (const Eigen::Vector3f& vp : model.parts()[p].vertices) {
+    float fu0 = 1e30f, fu1 = -1e30f, fv0 = 1e30f, fv1 = -1e30f, fw1 = -1e30f, r2 = 0.0f;
+    const std::vector<Eigen::Vector3f>& vertices = model.parts[p].mesh.positions;
+    for (const Eigen::Vector3f& vp : vertices) {
       const Eigen::Vector3f q = a * vp;
       fu0 = std::min(fu0, q.x()), fu1 = std::max(fu1, q.x());
       fv0 = std::min(fv0, q.y()), fv1 = std::max(fv1, q.y());
       fw1 = std::max(fw1, q.z());
+      r2 = std::max(r2, vp.squaredNorm());
     }
-    if (model.parts()[p].vertices.empty()) continue;
+    if (vertices.empty()) continue;
+    const double radius_m = static_cast<double>(std::sqrt(r2));  // max |v| (sqrt is monotonic: exact)
     umin = std::min(umin, fu0 + b.x()), umax = std::max(umax, fu1 + b.x());
     vmin = std::min(vmin, fv0 + b.y()), vmax = std::max(vmax, fv1 + b.y());
     wmax = std::max(wmax, fw1 + b.z());
-    rmax = std::max(rmax, t.norm() + model.parts()[p].radius_m);
+    rmax = std::max(rmax, t.norm() + radius_m);
   }
   if (!(umax >= umin)) umin = vmin = -0.5, umax = vmax = 0.5, wmax = 0.5, rmax = 1.0;
   // A small margin so silhouettes are not clipped by float rounding.

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "renderer/scene/scene.hpp"
+#include "renderer/model/model.hpp"
 
 namespace glint::render {
 
@@ -25,10 +25,16 @@ struct OrthoCamera {
   }
   double frame_area_m2() const { return width * height * pixel_m * pixel_m; }
 
-  /// Fits the frame to the vertices of every part placed by `scene`, square pixels, the
-  /// longer side `resolution` pixels. An empty model gets a 1 m frame.
-  static OrthoCamera fit(const SceneModel& model, const PosedScene& scene, const Eigen::Vector3d& obs_dir,
+  /// Fits the frame to the vertices of every part of `model` placed by `pose`, square pixels,
+  /// the longer side `resolution` pixels. An empty model gets a 1 m frame. Depends only on the
+  /// model and pose (not on an engine's scene), so every engine frames identical pixels.
+  static OrthoCamera fit(const Model& model, const Pose& pose, const Eigen::Vector3d& obs_dir,
                          const Eigen::Vector3d& sun_dir, int resolution);
+
+  /// Image-plane position (x right, y down, pixels from the top-left corner) of a body-frame point.
+  Eigen::Vector2d project(const Eigen::Vector3d& p_body) const {
+    return {(p_body.dot(u) - u0) / pixel_m, (v0 - p_body.dot(v)) / pixel_m};
+  }
 };
 
 }  // namespace glint::render

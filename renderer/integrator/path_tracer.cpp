@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <set>
 
 #include "dynamics/core/error.hpp"
 #include "renderer/integrator/camera.hpp"
@@ -108,38 +107,8 @@ inline bool occluded(RTCScene scene, const Vec3& o, const Vec3& d) {
 
 }  // namespace
 
-void validate_render_settings(const RenderSettings& s) {
-  if (s.bands.empty()) throw InputError("invalid_value", "bands", "expected at least one band");
-  if (s.bands.size() > static_cast<size_t>(kMaxBands))
-    throw InputError("invalid_value", "bands", "at most " + std::to_string(kMaxBands) + " bands");
-  std::set<std::string> seen;
-  for (const auto& b : s.bands) {
-    if (band_index(b) < 0) {
-      std::string known;
-      for (const auto& n : known_band_names()) known += (known.empty() ? "" : ", ") + n;
-      throw InputError("unknown_band", "bands", "unknown band '" + b + "' (known: " + known + ")");
-    }
-    if (!seen.insert(b).second) throw InputError("invalid_value", "bands", "band '" + b + "' given twice");
-  }
-  if (s.spp < 2 || s.spp % 2 != 0)
-    throw InputError("invalid_value", "spp", "expected an even integer ≥ 2 (samples alternate between two "
-                                             "independent sequences for the 1σ estimate), got " + std::to_string(s.spp));
-  if (!std::isfinite(s.target_rel_noise) || s.target_rel_noise < 0.0)
-    throw InputError("invalid_value", "target_rel_noise", "expected a finite number ≥ 0 (0 = fixed spp)");
-  if (s.target_rel_noise > 0.0 && s.max_spp < s.spp)
-    throw InputError("invalid_value", "max_spp", "expected ≥ spp (" + std::to_string(s.spp) + "), got " +
-                                                     std::to_string(s.max_spp));
-  if (s.max_depth < 1) throw InputError("invalid_value", "max_depth", "expected an integer ≥ 1, got " +
-                                                                           std::to_string(s.max_depth));
-  if (s.resolution < 1 || s.resolution > 16384)
-    throw InputError("invalid_value", "resolution", "expected an integer in [1, 16384], got " +
-                                                        std::to_string(s.resolution));
-  if (!(s.earth_albedo >= 0.0 && s.earth_albedo <= 1.0))
-    throw InputError("invalid_value", "earth_albedo", "expected a number in [0, 1]");
-}
-
 PathTracer::PathTracer(const Model& model, const MaterialLibrary& library, const RenderSettings& settings)
-    : settings_(settings), scene_(model), n_bands_(static_cast<int>(settings.bands.size())) {
+    : settings_(settings), model_(model), scene_(model), n_bands_(static_cast<int>(settings.bands.size())) {
   validate_render_settings(settings_);
   std::vector<int> bands;
   for (const auto& b : settings_.bands) bands.push_back(band_index(b));
@@ -168,7 +137,7 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, std:
   const Vec3 obs_dir = unit(view.obs_dir_body, "view.obs_dir_body");
 
   const PosedScene posed = scene_.pose(pose);
-  const OrthoCamera cam = OrthoCamera::fit(scene_, posed, obs_dir, sun_dir, settings_.resolution);
+  const OrthoCamera cam = OrthoCamera::fit(model_, pose, obs_dir, sun_dir, settings_.resolution);
 
   EpochContext ctx{posed.get(), &posed, ConeSampler(sun_dir, std::cos(kSunAngularRadiusRad)),
                    1.0 / (kPi * std::pow(std::sin(kSunAngularRadiusRad), 2)), std::nullopt,
@@ -444,26 +413,6 @@ std::unique_ptr<RenderEngine> make_path_tracer(const Model& model, const Materia
                                                const RenderSettings& settings) {
   validate_render_settings(settings);
   return std::make_unique<PathTracer>(model, materials, settings);
-}
-
-Pose pose_at_joint_angles(const Model& model, const JointAngles& angles) {
-  Pose pose;
-  pose.body_from_part.resize(model.parts.size(), Eigen::Isometry3d::Identity());
-  for (size_t p = 0; p < model.parts.size(); ++p) {
-    const Part& part = model.parts[p];
-    Eigen::Isometry3d parent_from_part = part.parent_from_part_rest;
-    if (part.joint >= 0) {
-      const Joint& j = model.joints[static_cast<size_t>(part.joint)];
-      const double a = angles.empty() ? j.default_rad : angles[static_cast<size_t>(part.joint)];
-      Eigen::Isometry3d hinge = Eigen::Isometry3d::Identity();
-      hinge.translate(j.origin_parent_m).rotate(Eigen::AngleAxisd(a, j.axis_parent.normalized()))
-          .translate(-j.origin_parent_m);
-      parent_from_part = hinge * parent_from_part;
-    }
-    pose.body_from_part[p] = part.parent < 0 ? parent_from_part
-                                             : pose.body_from_part[static_cast<size_t>(part.parent)] * parent_from_part;
-  }
-  return pose;
 }
 
 }  // namespace glint::render

@@ -4,16 +4,7 @@
 // importance sampling (power heuristic), optional Earthshine by next-event estimation only,
 // Russian roulette after the second bounce, max_depth surface interactions.
 //
-// | setting          | default | meaning                                                  |
-// |------------------|---------|----------------------------------------------------------|
-// | spp              | 4       | samples per pixel of the first pass (≥ 2)                |
-// | target_rel_noise | 0       | adaptive: stop when σ/I ≤ target in every band (0 = off) |
-// | max_spp          | 1024    | adaptive: per-pixel budget                               |
-// | max_depth        | 4       | surface interactions per path                            |
-// | resolution       | 128     | pixels on the longer image side                          |
-// | seed             | 0       | random seed                                              |
-// | earthshine       | false   | add light from the sunlit Earth                          |
-// | earth_albedo     | 0.3     | Lambertian Earth albedo                                  |
+// Settings, defaults and ranges: renderer/integrator/render_settings.hpp.
 #include <memory>
 #include <vector>
 
@@ -39,6 +30,7 @@ class PathTracer final : public RenderEngine {
     bool lobe_sample = true;  // bxdf->uses_lobe_sample(), read once
   };
   RenderSettings settings_;
+  Model model_;  // frames the camera (OrthoCamera::fit), as every engine does
   SceneModel scene_;
   std::vector<MaterialInstance> materials_;  // by Model::materials index
   // per part, per triangle: the wrinkle field's tangent frame of the flat facet (part frame)

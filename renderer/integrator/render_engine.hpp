@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "renderer/film/frame_images.hpp"
+#include "renderer/integrator/render_settings.hpp"
 #include "renderer/material/material.hpp"
 #include "renderer/model/model.hpp"
 
@@ -30,22 +31,13 @@ struct ViewGeometry {
   std::optional<EarthshineGeometry> earth;  ///< used only if RenderSettings::earthshine
 };
 
-struct RenderSettings {
-  std::vector<std::string> bands{"V"};  ///< band names (known_band_names()), distinct
-  int spp = 4;                   ///< samples per pixel of the first pass (≥ 2, for the 1σ estimate)
-  double target_rel_noise = 0;   ///< adaptive: stop when σ/I ≤ this in every band; 0 = off
-  int max_spp = 1024;            ///< adaptive: sample budget per pixel
-  int max_depth = 4;             ///< surface interactions per path (1 = direct light only)
-  int resolution = 128;          ///< pixels along the longer side of the framed image
-  std::uint64_t seed = 0;
-  bool earthshine = false;
-  double earth_albedo = 0.3;     ///< Bond albedo of the Lambertian Earth
-};
-
 struct BandIntensity {
   double intensity_m2 = 0.0;  ///< [m²] radiant intensity toward the observer / solar irradiance at the object
-  double sigma_m2 = 0.0;      ///< [m²] its 1σ Monte Carlo standard error
-  std::uint64_t samples = 0;  ///< camera paths
+  /// [m²] its 1σ Monte Carlo standard error. A deterministic engine (raster) reports 0: it has
+  /// no sampling noise, and its approximation error (docs/raster.md) is a bias, not a σ.
+  double sigma_m2 = 0.0;
+  /// Estimator samples: camera paths (path tracer), or pixels shaded (deterministic engine).
+  std::uint64_t samples = 0;
 };
 
 struct RenderResult {
@@ -57,27 +49,24 @@ struct RenderResult {
   std::uint64_t rays = 0;            ///< rays traced (camera + shadow + bounce)
 };
 
+/// Concurrency contract. `render` is const and callable concurrently from any number of
+/// threads (the pipeline renders epochs in parallel; the service renders jobs in parallel).
+/// An engine owns whatever per-thread state it needs: the path tracer shares read-only BVHs;
+/// the raster engine keeps one OpenGL (OSMesa) context per calling thread, because a GL context
+/// is current on one thread at a time and must never be shared. The result is a pure function
+/// of (model, settings, pose, view, epoch_index) — bit-identical for any thread count.
 class RenderEngine {
  public:
   virtual ~RenderEngine() = default;
-  /// Renders one epoch. Const and thread-safe: the pipeline calls it concurrently for different
-  /// epochs. The result is a pure function of (model, settings, pose, view, epoch_index) —
-  /// bit-identical for any thread count. `images` may be null.
+  /// Renders one epoch (see the contract above). `images` may be null.
   virtual RenderResult render(const Pose& pose, const ViewGeometry& view, std::uint64_t epoch_index,
                               FrameImages* images) const = 0;
   virtual const RenderSettings& settings() const = 0;
 };
 
-/// Validates settings (InputError naming the field) and builds the part BVHs once.
+/// The path tracer; validates settings (InputError naming the field) and builds the part BVHs
+/// once. Front ends use make_render_engine (renderer/integrator/make_render_engine.hpp).
 std::unique_ptr<RenderEngine> make_path_tracer(const Model& model, const MaterialLibrary& materials,
                                                const RenderSettings& settings);
-
-/// Checks a RenderSettings; throws InputError naming the field ("bands", "spp", ...).
-void validate_render_settings(const RenderSettings& settings);
-
-/// The pose with every part at its rest placement composed down the parent chain and all
-/// joints at `angles` (rad, by joint index; empty = joint defaults). For models built in code
-/// and tests; the models module has the articulation laws.
-Pose pose_at_joint_angles(const Model& model, const JointAngles& angles = {});
 
 }  // namespace glint::render

@@ -66,6 +66,7 @@ JointAngles default_angles(const Model& model) {
 }
 
 Pose pose_model(const Model& model, const JointAngles& angles_rad) {
+  if (angles_rad.empty() && !model.joints.empty()) return pose_model(model, default_angles(model));
   check_limits(model, angles_rad);
   return place(model, angles_rad);
 }

@@ -13,9 +13,11 @@ namespace glint::render {
 /// The default angle of every joint (after a preset, if one was applied) [rad].
 JointAngles default_angles(const Model& model);
 
-/// Places every part in the body frame. Throws InputError (where = the joint name) if an
-/// angle is outside its joint's limits, or if the count of angles is wrong; never clamps.
-Pose pose_model(const Model& model, const JointAngles& angles_rad);
+/// Places every part in the body frame: the one pose builder (renderer, mass properties,
+/// facets, CLI, tests). Empty `angles_rad` = default_angles(model). Throws InputError (where =
+/// the joint name) if an angle is outside its joint's limits, or if the count of angles is
+/// wrong; never clamps.
+Pose pose_model(const Model& model, const JointAngles& angles_rad = {});
 
 /// The angle of `joint` in its limits that turns its sun-side normal closest to the Sun
 /// (maximising cos of the incidence angle), with the other joints at `angles_rad` (its

@@ -1,8 +1,6 @@
 #include "renderer/scene/model_source.hpp"
 
 #include "dynamics/core/error.hpp"
-#include "renderer/integrator/render_engine.hpp"
-#include "renderer/model/articulation.hpp"
 #include "renderer/model/load_model.hpp"
 #include "renderer/scene/primitives.hpp"
 
@@ -26,10 +24,6 @@ Model resolve_model(const std::string& assets_dir, const std::string& name, cons
       throw InputError(e.code(), where, e.message() + " (or builtin:sphere|plate|cube|vgroove|mirror_sphere)");
     throw;
   }
-}
-
-Pose default_pose(const Model& model, const JointAngles& angles_rad) {
-  return pose_model(model, angles_rad.empty() ? default_angles(model) : angles_rad);
 }
 
 }  // namespace glint::render

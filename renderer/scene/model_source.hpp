@@ -10,8 +10,4 @@ namespace glint::render {
 /// InputError (where "--model" / "model") for an unknown name.
 Model resolve_model(const std::string& assets_dir, const std::string& name, const std::string& where = "--model");
 
-/// The pose at the model's default joint angles (after its preset, if any), overridden by
-/// `angles_rad` if that is non-empty.
-Pose default_pose(const Model& model, const JointAngles& angles_rad = {});
-
 }  // namespace glint::render

@@ -17,7 +17,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "renderer/film/image_io.hpp"
-#include "renderer/integrator/render_engine.hpp"
+#include "renderer/integrator/make_render_engine.hpp"
 #include "renderer/material/material.hpp"
 #include "renderer/scene/primitives.hpp"
 #include "server/cli/commands.hpp"
@@ -35,12 +35,12 @@ using namespace glint::render;
 
 struct RenderOptions {
   std::string scenario, epoch;
-  std::string engine = "pathtrace";
+  std::string engine;  ///< "" = the scenario's, else setting::engine_default
   std::string model;
   std::string sun_dir, obs_dir;
   std::string articulation;
   std::string bands = "V";
-  RenderSettings settings = flag_defaults();  ///< the flags bind straight to the renderer's settings
+  RenderSettings settings;  ///< the flags bind straight to the renderer's settings (defaults: its table)
   int threads = 0;
   OutputOptions out;
   double exposure = 0.0;
@@ -48,12 +48,6 @@ struct RenderOptions {
   bool variance = false;
   std::string earth_dir;
   double earth_distance_m = 0.0;
-
-  static RenderSettings flag_defaults() {
-    RenderSettings d;
-    d.spp = 16;
-    return d;
-  }
 };
 
 Eigen::Vector3d parse_vector(const std::string& text, const std::string& flag) {
@@ -85,13 +79,9 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
-// Settings errors name the CLI flag instead of the struct field.
-std::string flag_of(const std::string& field) {
-  if (field == "target_rel_noise") return "--target-noise";
-  if (field == "max_spp") return "--max-spp";
-  if (field == "max_depth") return "--max-depth";
-  if (field == "earth_albedo") return "--earth-albedo";
-  return "--" + field;
+// Settings errors name the CLI flag instead of the table key ("render.engine": --engine).
+[[noreturn]] void rethrow_as_flag(const InputError& e) {
+  throw InputError(e.code(), e.where() == "render.engine" ? "--engine" : flag_of_setting(e.where()), e.message());
 }
 
 json summary(const std::string& engine, const std::string& model, const RenderSettings& s, const RenderResult& r,
@@ -130,6 +120,14 @@ ImageOptions image_options(const RenderOptions& o) {
 // light time, attitude, articulation), with the scenario's render settings.
 void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
   server::Scenario sc = server::load_scenario_file(o.scenario);
+  if (!o.engine.empty()) {
+    try {
+      validate_engine_settings(o.engine, sc.render);
+    } catch (const InputError& e) {
+      rethrow_as_flag(e);
+    }
+    sc.render.engine = o.engine;
+  }
   if (!o.epoch.empty()) {
     sc.time.start = parse_iso8601_utc(o.epoch, "--epoch");
     sc.time.offsets_s = {0.0};
@@ -140,8 +138,8 @@ void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
   server::Simulation sim(sc, server::SimulationOptions{assets_dir(g), o.threads});
   FrameImages images;
   server::Simulation::Frame f = sim.render_frame(0, o.out.out.empty() ? nullptr : &images);
-  json out = summary("pathtrace", sc.object.model, server::render_settings(sc.render), f.result, f.sun_dir_body,
-                     f.obs_dir_body, sc.render.seed);
+  json out = summary(sc.render.engine, sc.object.model, sc.render, f.result, f.sun_dir_body, f.obs_dir_body,
+                     sc.render.seed);
   out["epoch_utc"] = format_iso8601_utc(sc.time.start);
   if (!o.out.out.empty()) out["images"] = write_frame(o.out.out, images, image_options(o));
   std::cout << out.dump(2) << "\n";
@@ -152,21 +150,17 @@ void run(const GlobalOptions& g, const RenderOptions& o) {
   if (!o.epoch.empty()) throw InputError("missing_option", "--epoch", "needs --scenario");
   for (auto [value, flag] : {std::pair{&o.model, "--model"}, {&o.sun_dir, "--sun-dir"}, {&o.obs_dir, "--obs-dir"}})
     if (value->empty()) throw InputError("missing_option", flag, "required (or give --scenario F [--epoch T])");
-  if (o.engine != "pathtrace")
-    throw InputError("invalid_value", "--engine", "unknown engine '" + o.engine + "' (available: pathtrace)");
+  // (Anti)parallel Sun and observer directions are legitimate (zero phase): the camera then
+  // picks a deterministic image "up" (OrthoCamera).
   const Eigen::Vector3d sun = parse_vector(o.sun_dir, "--sun-dir");
   const Eigen::Vector3d obs = parse_vector(o.obs_dir, "--obs-dir");
-  // The image's orientation is set by the phase plane (Sun direction projected on the image),
-  // which (anti)parallel directions leave undefined.
-  if (sun.cross(obs).norm() < 1e-9)
-    throw InputError("invalid_value", "--obs-dir", "is parallel to --sun-dir (phase angle 0° or 180°): the phase "
-                                                   "plane is undefined; tilt one direction slightly");
+  const std::string engine_name = o.engine.empty() ? setting::engine_default : o.engine;
   RenderSettings s = o.settings;
   s.bands = split(o.bands);
   try {
-    validate_render_settings(s);
+    validate_engine_settings(engine_name, s);
   } catch (const InputError& e) {
-    throw InputError(e.code(), flag_of(e.where()), e.message());
+    rethrow_as_flag(e);
   }
   ViewGeometry view{sun, obs, std::nullopt};
   if (s.earthshine) {
@@ -183,11 +177,11 @@ void run(const GlobalOptions& g, const RenderOptions& o) {
   if (o.threads > 0)
     threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     static_cast<size_t>(o.threads));
-  const auto engine = make_path_tracer(rm.model, materials, s);
+  const auto engine = make_render_engine(engine_name, rm.model, materials, s);
   FrameImages images;
   const RenderResult r = engine->render(rm.pose, view, 0, o.out.out.empty() ? nullptr : &images);
 
-  json out = summary(o.engine, o.model, s, r, sun, obs, s.seed);
+  json out = summary(engine_name, o.model, s, r, sun, obs, s.seed);
   if (!o.out.out.empty()) out["images"] = write_frame(o.out.out, images, image_options(o));
   std::cout << out.dump(2) << "\n";
 }
@@ -197,7 +191,9 @@ void run(const GlobalOptions& g, const RenderOptions& o) {
 Command add_render_command(CLI::App& app, const GlobalOptions& global) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "Render one view of a model; print per-band intensity (JSON)");
-  cmd->add_option("--engine", o->engine, "Rendering engine (pathtrace)")->capture_default_str();
+  std::string engines;
+  for (const auto& n : render_engine_names()) engines += (engines.empty() ? "" : ", ") + n;
+  cmd->add_option("--engine", o->engine, "Rendering engine (" + engines + "; default pathtrace, or the scenario's)");
   auto* scen = cmd->add_option("--scenario", o->scenario, "Render the view a scenario sees (instead of --model/--sun-dir/--obs-dir)")
                    ->check(CLI::ExistingFile);
   cmd->add_option("--epoch", o->epoch, "With --scenario: ISO-8601 UTC instant (default: the scenario's first epoch)");
@@ -207,11 +203,13 @@ Command add_render_command(CLI::App& app, const GlobalOptions& global) {
   scen->excludes(model)->excludes(sun)->excludes(obs);
   cmd->add_option("--articulation", o->articulation, "Joint angles joint=deg,... (default: the model's)");
   cmd->add_option("--bands", o->bands, "Bands, comma-separated (U B V R I g r i z clear)")->capture_default_str();
-  cmd->add_option("--spp", o->settings.spp, "Samples per pixel (even; first pass with --target-noise)")->capture_default_str();
-  cmd->add_option("--target-noise", o->settings.target_rel_noise, "Adaptive: target 1σ relative error per band (0 = off)");
-  cmd->add_option("--max-spp", o->settings.max_spp, "Adaptive: samples per pixel budget")->capture_default_str();
-  cmd->add_option("--max-depth", o->settings.max_depth, "Surface interactions per path (1 = direct only)")->capture_default_str();
-  cmd->add_option("--resolution", o->settings.resolution, "Pixels on the longer image side")->capture_default_str();
+  // Names, defaults and ranges: the renderer's table (render_settings.hpp), shared with scenarios;
+  // the ranges are checked by validate_engine_settings so the message matches a scenario's.
+  cmd->add_option(setting::spp.flag, o->settings.spp, setting::spp.help)->capture_default_str();
+  cmd->add_option(setting::target_noise.flag, o->settings.target_rel_noise, setting::target_noise.help)->capture_default_str();
+  cmd->add_option(setting::max_spp.flag, o->settings.max_spp, setting::max_spp.help)->capture_default_str();
+  cmd->add_option(setting::max_depth.flag, o->settings.max_depth, setting::max_depth.help)->capture_default_str();
+  cmd->add_option(setting::resolution.flag, o->settings.resolution, setting::resolution.help)->capture_default_str();
   add_compute_options(*cmd, o->threads, o->settings.seed);
   add_output_options(*cmd, o->out, false);
   cmd->add_option("--exposure", o->exposure, "PNG: radiance [1/sr] mapped to white (0 = automatic)");
@@ -220,7 +218,7 @@ Command add_render_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_flag("--earthshine", o->settings.earthshine, "Add light from the sunlit Earth (Lambertian sphere)");
   cmd->add_option("--earth-dir", o->earth_dir, "Direction to the Earth centre, body frame, x,y,z");
   cmd->add_option("--earth-distance-m", o->earth_distance_m, "Distance to the Earth centre [m]");
-  cmd->add_option("--earth-albedo", o->settings.earth_albedo, "Lambertian Earth albedo")->capture_default_str();
+  cmd->add_option(setting::earth_albedo.flag, o->settings.earth_albedo, setting::earth_albedo.help)->capture_default_str();
   return {cmd, [&global, o] { run(global, *o); }};
 }
 

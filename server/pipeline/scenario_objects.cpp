@@ -5,6 +5,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "dynamics/orbit/tle.hpp"
+#include "renderer/integrator/make_render_engine.hpp"
 #include "renderer/model/load_model.hpp"
 
 namespace glint::server {
@@ -80,24 +81,12 @@ render::MaterialLibrary load_materials_for(const render::Model& model, const Obj
   return used;
 }
 
-render::RenderSettings render_settings(const RenderSpec& spec) {
-  render::RenderSettings s;
-  s.bands = spec.bands;
-  s.spp = spec.spp;
-  s.target_rel_noise = spec.target_rel_noise;
-  s.max_spp = spec.max_spp;
-  s.max_depth = spec.max_depth;
-  s.resolution = spec.resolution;
-  s.seed = spec.seed;
-  s.earthshine = spec.earthshine;
-  s.earth_albedo = spec.earth_albedo;
-  return s;
-}
+render::RenderSettings render_settings(const RenderSpec& spec) { return spec; }
 
 std::unique_ptr<render::RenderEngine> make_engine(const render::Model& model, const render::MaterialLibrary& materials,
                                                   const RenderSpec& spec, int threads) {
   (void)threads;  // the engine parallelises with TBB; callers bound it with tbb::global_control
-  return render::make_path_tracer(model, materials, render_settings(spec));
+  return render::make_render_engine(spec.engine, model, materials, spec);
 }
 
 std::shared_ptr<const OrbitPropagator> make_orbit(const OrbitSpec& orbit) {

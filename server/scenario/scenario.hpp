@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "dynamics/time/epoch.hpp"
+#include "renderer/integrator/render_settings.hpp"
 
 namespace glint::server {
 
@@ -61,17 +62,10 @@ struct AttitudeSpec {
   nlohmann::json settings;    ///< the whole attitude object, parsed by the attitude layer
 };
 
-struct RenderSpec {
-  std::string engine = "pathtrace";
-  std::vector<std::string> bands{"V"};
-  int spp = 64;                    ///< samples per pixel (fixed budget, or the first pass)
-  double target_rel_noise = 0.0;   ///< 1σ relative error goal; 0: fixed spp
-  int max_spp = 4096;              ///< budget when target_rel_noise > 0
-  int max_depth = 4;               ///< path bounces
-  int resolution = 128;            ///< pixels along each image side
-  std::uint64_t seed = 1;
-  bool earthshine = false;
-  double earth_albedo = 0.3;
+/// The scenario's "render" object: the engine name and its settings (names, defaults and
+/// ranges from renderer/integrator/render_settings.hpp, shared with `glint render`).
+struct RenderSpec : render::RenderSettings {
+  std::string engine = render::setting::engine_default;  ///< render_engine_names()
 };
 
 struct ObservingSpec {

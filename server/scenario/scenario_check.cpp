@@ -5,6 +5,7 @@
 #include "dynamics/orbit/orbit_propagator.hpp"
 #include "dynamics/orbit/tle.hpp"
 #include "dynamics/site/site.hpp"
+#include "renderer/integrator/make_render_engine.hpp"
 #include "renderer/photometry/band.hpp"
 #include "server/pipeline/scenario_objects.hpp"
 
@@ -41,10 +42,10 @@ void check_render(const RenderSpec& render, const std::string& assets_dir) {
   auto bands = render::load_bands(assets_dir);
   for (std::size_t i = 0; i < render.bands.size(); ++i) render::find_band(bands, render.bands[i], "/render/bands/" + std::to_string(i));
   try {
-    render::validate_render_settings(render_settings(render));
+    render::validate_engine_settings(render.engine, render);
   } catch (const InputError& e) {
-    // The renderer names its own fields; map them to the scenario's keys.
-    std::string key = e.where() == "target_rel_noise" ? "target_noise" : e.where();
+    // The renderer names the settings by their scenario keys ("render.engine" for the engine).
+    const std::string key = e.where() == "render.engine" ? "engine" : e.where();
     throw InputError(e.code(), "/render/" + key, e.message());
   }
 }

@@ -6,6 +6,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "dynamics/util/json_reader.hpp"
+#include "renderer/integrator/make_render_engine.hpp"
 #include "server/scenario/scenario.hpp"
 
 namespace glint::server {
@@ -167,25 +168,38 @@ AttitudeSpec parse_attitude(JsonReader r, const nlohmann::json& raw) {
   return a;
 }
 
+template <typename T>
+T int_setting(JsonReader& r, const render::SettingSpec<T>& spec) {
+  return static_cast<T>(r.opt_int(spec.key, spec.min, spec.max).value_or(spec.default_value));
+}
+
+double real_setting(JsonReader& r, const render::SettingSpec<double>& spec) {
+  return r.get_number_or(spec.key, spec.default_value, Range::closed(spec.min, spec.max));
+}
+
+// Names, defaults and ranges come from the renderer's table (render_settings.hpp); the
+// engine-specific rules (even spp, max_spp >= spp) are checked by validate_engine_settings
+// in scenario_check, which names the same keys.
 RenderSpec parse_render(JsonReader r) {
+  namespace set = render::setting;
   RenderSpec s;
-  s.engine = r.opt_enum("engine", {"pathtrace"}).value_or("pathtrace");
+  s.engine = r.opt_enum("engine", render::render_engine_names()).value_or(set::engine_default);
   if (r.has("bands")) {
     s.bands = r.get_strings("bands", 1);
     for (size_t i = 0; i < s.bands.size(); ++i)
       for (size_t j = 0; j < i; ++j)
         if (s.bands[i] == s.bands[j]) throw InputError("duplicate", r.at("bands") + "/" + std::to_string(i), "band \"" + s.bands[i] + "\" is listed twice");
   }
-  s.spp = static_cast<int>(r.opt_int("spp", 2, 1 << 20).value_or(s.spp));
-  s.target_rel_noise = r.get_number_or("target_noise", 0.0, Range{0.0, 1.0, true, true});
-  s.max_spp = static_cast<int>(r.opt_int("max_spp", 1, 1 << 24).value_or(s.max_spp));
+  s.spp = int_setting(r, set::spp);
+  s.target_rel_noise = real_setting(r, set::target_noise);
+  s.max_spp = int_setting(r, set::max_spp);
   if (s.target_rel_noise > 0.0 && s.max_spp < s.spp)
     r.fail("max_spp", "inconsistent", "max_spp (" + std::to_string(s.max_spp) + ") must be >= spp (" + std::to_string(s.spp) + ")");
-  s.max_depth = static_cast<int>(r.opt_int("max_depth", 1, 64).value_or(s.max_depth));
-  s.resolution = static_cast<int>(r.opt_int("resolution", 4, 8192).value_or(s.resolution));
-  s.seed = static_cast<std::uint64_t>(r.opt_int("seed", 0, INT64_MAX).value_or(1));
+  s.max_depth = int_setting(r, set::max_depth);
+  s.resolution = int_setting(r, set::resolution);
+  s.seed = static_cast<std::uint64_t>(r.opt_int("seed", 0, INT64_MAX).value_or(static_cast<std::int64_t>(set::seed_default)));
   s.earthshine = r.get_bool_or("earthshine", false);
-  s.earth_albedo = r.get_number_or("earth_albedo", s.earth_albedo, Range::closed(0.0, 1.0));
+  s.earth_albedo = real_setting(r, set::earth_albedo);
   r.finish();
   return s;
 }

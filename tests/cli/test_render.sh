@@ -35,6 +35,16 @@ g1=$("$GLINT" render --model goes8 --sun-dir 0.3,-0.5,0.8 --obs-dir 0.1,-0.2,1 -
 g2=$("$GLINT" render --model goes8 --sun-dir 0.3,-0.5,0.8 --obs-dir 0.1,-0.2,1 --spp 4 --resolution 32 --articulation theta_sa=100)
 check "--articulation changes the result" "[ \"\$(grep -m1 intensity_m2 <<<\"\$g1\")\" != \"\$(grep -m1 intensity_m2 <<<\"\$g2\")\" ]"
 
+# Zero phase (observer along the Sun) is legitimate: a Lambertian sphere (R = 1 m, ρ = 0.5) has
+# I(α) = (2ρR²/3π)[sin α + (π − α) cos α], so I(0) = 2ρR²/3 = 0.333333 m².
+z=$("$GLINT" render --model builtin:sphere --sun-dir 0,0,1 --obs-dir 0,0,2 --spp 8 --resolution 64) \
+  || { echo "FAIL: zero-phase render exited $?"; fail=1; }
+Z=$(grep -m1 '"intensity_m2"' <<<"$z" | sed 's/.*: \([-0-9.e]*\).*/\1/')
+check "Lambert sphere at 0° phase within 1% of 2ρR²/3 = 0.333333 (got $Z)" \
+  "awk -v i=$Z 'BEGIN { exit !(i > 0.333333 * 0.99 && i < 0.333333 * 1.01) }'"
+za=$("$GLINT" render --model builtin:plate --sun-dir 0,0,1 --obs-dir 0,0,-1 --spp 4 --resolution 16)
+check "180° phase (anti-parallel) renders" "grep -q '\"intensity_m2\"' <<<\"\$za\""
+
 bad() {  # name, expected flag in message, args...
   local name="$1" flag="$2"; shift 2
   "$GLINT" render "$@" >/dev/null 2>"$TMP/err"; local rc=$?
@@ -42,7 +52,6 @@ bad() {  # name, expected flag in message, args...
 }
 base=(--model builtin:sphere --sun-dir 0,0,1 --obs-dir 0,1,1 --resolution 16 --spp 2)
 bad "zero sun direction" --sun-dir --model builtin:sphere --sun-dir 0,0,0 --obs-dir 0,1,1
-bad "parallel directions" --obs-dir --model builtin:sphere --sun-dir 0,0,1 --obs-dir 0,0,2
 bad "malformed direction" --obs-dir --model builtin:sphere --sun-dir 0,0,1 --obs-dir 0,1
 bad "unknown band" --bands "${base[@]}" --bands V,Q
 bad "zero resolution" --resolution "${base[@]}" --resolution 0
@@ -53,5 +62,7 @@ bad "unknown model" --model --model builtin:teapot --sun-dir 0,0,1 --obs-dir 0,1
 bad "unknown joint" --articulation --model goes8 --sun-dir 0,0,1 --obs-dir 0,1,1 --articulation nojoint=3
 bad "unknown model descriptor" --model --model teapot --sun-dir 0,0,1 --obs-dir 0,1,1
 bad "unknown engine" --engine "${base[@]}" --engine raster9
+bad "max depth above the table's range" --max-depth "${base[@]}" --max-depth 1000000
+bad "resolution above the table's range" --resolution "${base[@]}" --resolution 16385
 bad "bad image extension" --out "${base[@]}" --out "$TMP/x.jpg"
 exit $fail

@@ -10,6 +10,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "renderer/integrator/render_engine.hpp"
+#include "renderer/model/articulation.hpp"
 #include "scene_builders.hpp"
 
 using namespace glint::render;
@@ -61,7 +62,7 @@ TEST_CASE("bit-identical for 1 and 2 threads, across runs and concurrent calls",
   s.max_depth = 5;
   s.seed = 42;
   const auto engine = make_path_tracer(model, lib, s);
-  const Pose pose = pose_at_joint_angles(model, {0.6});
+  const Pose pose = pose_model(model, {0.6});
   const ViewGeometry view{dir_deg(50, 20), dir_deg(20, 200), std::nullopt};
   RenderResult one, two, again;
   FrameImages img1, img2;
@@ -104,8 +105,8 @@ TEST_CASE("articulation changes only the instance transforms", "[determinism]") 
   const ViewGeometry view{Eigen::Vector3d::UnitZ(), dir_deg(10, 0), std::nullopt};
   // the wing's front faces +z at angle 0 and faces −y after +90° about x (only its back
   // or edge remain toward the Sun): the Lambert sphere alone is left plus a little glint
-  const double flat = run(*engine, pose_at_joint_angles(model, {0.0}), view, 0).bands[0].intensity_m2;
-  const double turned = run(*engine, pose_at_joint_angles(model, {M_PI / 2}), view, 0).bands[0].intensity_m2;
+  const double flat = run(*engine, pose_model(model, {0.0}), view, 0).bands[0].intensity_m2;
+  const double turned = run(*engine, pose_model(model, {M_PI / 2}), view, 0).bands[0].intensity_m2;
   CHECK(flat > turned * 1.05);
 }
 
@@ -116,7 +117,7 @@ TEST_CASE("the reported 1σ matches the scatter over seeds (ratio 0.6–1.6)", "
   s.spp = 4;
   s.resolution = 24;
   s.max_depth = 3;
-  const Pose pose = pose_at_joint_angles(model, {0.3});
+  const Pose pose = pose_model(model, {0.3});
   const ViewGeometry view{dir_deg(40, 0), dir_deg(30, 120), std::nullopt};
   const int K = 24;
   double m = 0, m2 = 0, sig = 0;
@@ -143,7 +144,7 @@ TEST_CASE("adaptive mode reaches the target noise", "[estimator]") {
   s.target_rel_noise = 0.002;
   s.max_spp = 512;
   const auto r = make_path_tracer(sphere, lib, s)
-                     ->render(pose_at_joint_angles(sphere), {dir_deg(0, 0), dir_deg(100, 0), std::nullopt}, 0, nullptr);
+                     ->render(pose_model(sphere), {dir_deg(0, 0), dir_deg(100, 0), std::nullopt}, 0, nullptr);
   INFO("spp=" << r.spp << " rel sigma=" << r.bands[0].sigma_m2 / r.bands[0].intensity_m2);
   CHECK(r.spp > 2);
   CHECK(r.spp < 512);
@@ -178,7 +179,7 @@ TEST_CASE("bad settings and views are InputErrors naming the field", "[input]") 
   s = ok, s.target_rel_noise = 0.01, s.max_spp = 2;
   expect(s, "max_spp");
   const auto e = make_path_tracer(sphere, lib, ok);
-  CHECK_THROWS_AS(e->render(pose_at_joint_angles(sphere), {Eigen::Vector3d::Zero(), dir_deg(0, 0), std::nullopt}, 0,
+  CHECK_THROWS_AS(e->render(pose_model(sphere), {Eigen::Vector3d::Zero(), dir_deg(0, 0), std::nullopt}, 0,
                             nullptr),
                   glint::InputError);
   Model bad = sphere;
@@ -189,7 +190,7 @@ TEST_CASE("bad settings and views are InputErrors naming the field", "[input]") 
 TEST_CASE("adaptive mode is unbiased: mean over seeds matches a fixed high-spp render (4σ)", "[estimator]") {
   const auto lib = library();
   const Model model = two_part_model();
-  const Pose pose = pose_at_joint_angles(model, {0.3});
+  const Pose pose = pose_model(model, {0.3});
   const ViewGeometry view{dir_deg(40, 0), dir_deg(30, 120), std::nullopt};
   RenderSettings fixed;
   fixed.spp = 256;

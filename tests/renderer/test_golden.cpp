@@ -18,6 +18,7 @@
 
 #include "renderer/film/image_io.hpp"
 #include "renderer/integrator/render_engine.hpp"
+#include "renderer/model/articulation.hpp"
 #include "renderer/scene/model_source.hpp"
 
 using namespace glint::render;
@@ -40,7 +41,7 @@ Scene parse(const nlohmann::json& j) {
   auto v = [](const nlohmann::json& a) { return Eigen::Vector3d(a[0], a[1], a[2]).normalized(); };
   if (j.contains("glint")) {
     const Model m = resolve_model(GLINT_ASSETS_DIR, s.model, "model");
-    const Pose pose = default_pose(m);
+    const Pose pose = pose_model(m);
     const std::string joint = j["glint"].at("joint");
     const double h = j["glint"].at("half_angle_deg").get<double>() * M_PI / 180;
     const Joint* jt = nullptr;
@@ -73,7 +74,7 @@ FrameImages render_scene(const Scene& sc, const MaterialLibrary& lib, int spp, s
   s.spp = spp;
   s.seed = seed;
   FrameImages img;
-  r = make_path_tracer(model, lib, s)->render(default_pose(model), {sc.sun, sc.obs, std::nullopt}, 0, &img);
+  r = make_path_tracer(model, lib, s)->render(pose_model(model), {sc.sun, sc.obs, std::nullopt}, 0, &img);
   return img;
 }
 

@@ -9,6 +9,7 @@
 #include <cstdlib>
 
 #include "renderer/integrator/render_engine.hpp"
+#include "renderer/model/articulation.hpp"
 #include "renderer/material/ashikhmin_shirley.hpp"
 #include "scene_builders.hpp"
 
@@ -46,7 +47,7 @@ TEST_CASE("Lambertian sphere follows (2/3)ρR²[sin α + (π−α)cos α]/π wit
   s.target_rel_noise = 0.0012;  // adaptive: the 0.5% check must not be dominated by noise
   s.max_spp = 256;
   const auto engine = make_path_tracer(sphere, lib, s);
-  const Pose pose = pose_at_joint_angles(sphere);
+  const Pose pose = pose_model(sphere);
   for (double alpha_deg : {0.0, 30.0, 60.0, 90.0, 120.0, 150.0}) {
     const double a = alpha_deg * M_PI / 180;
     ViewGeometry view{dir_deg(40, 10), Eigen::Vector3d::Zero(), std::nullopt};
@@ -67,7 +68,7 @@ TEST_CASE("Lambertian plate: I = ρ A cosθ_i cosθ_o / π within 0.5%", "[rende
   const auto lib = test_library();
   const Model plate = make_plate(1.0, "lambert50");
   const auto engine = make_path_tracer(plate, lib, settings(16, 64));
-  const Pose pose = pose_at_joint_angles(plate);
+  const Pose pose = pose_model(plate);
   for (auto [ti, to, dphi] : {std::tuple{0.0, 0.0, 0.0}, std::tuple{30.0, 60.0, 90.0}, std::tuple{70.0, 20.0, 180.0},
                               std::tuple{45.0, 80.0, 30.0}}) {
     const ViewGeometry view{dir_deg(ti, 0), dir_deg(to, dphi), std::nullopt};
@@ -106,7 +107,7 @@ TEST_CASE("near-mirror sphere: I = R²/4 within 1% for phase 20–120°", "[rend
   const Model sphere = make_sphere(2.0, 6, "mirror");
   // The glint is a spot ~1% of the frame wide, so this needs many samples (≈4 M paths each).
   const auto engine = make_path_tracer(sphere, lib, settings(64, 256, 1));
-  const Pose pose = pose_at_joint_angles(sphere);
+  const Pose pose = pose_model(sphere);
   const AshikhminShirley brdf(Spectrum(0.0f), Spectrum(1.0f), 1e4, 1e4);
   for (double alpha_deg : {20.0, 70.0, 120.0}) {
     const Eigen::Vector3d sun = dir_deg(30, 50);
@@ -219,7 +220,7 @@ TEST_CASE("V-groove inter-reflection matches a radiosity solution within 2%", "[
   const auto engine = make_path_tracer(groove, lib, s);
   s.max_depth = 1;
   const auto direct_only = make_path_tracer(groove, lib, s);
-  const Pose pose = pose_at_joint_angles(groove);
+  const Pose pose = pose_model(groove);
   const Radiosity rad = vgroove_form_factors(12);
   // the reference's own check: total form factor vs Hottel's closed form (0.20004)
   const double f_total = rad.F.sum() / (12 * 12);
@@ -272,7 +273,7 @@ TEST_CASE("Earthshine on a plate facing the full Earth matches a quadrature with
   EarthshineGeometry earth{Eigen::Vector3d::UnitZ(), 100.0 * 6378137.0, 6378137.0};
   const Eigen::Vector3d obs = dir_deg(10, 0);
   const RenderResult r =
-      engine->render(pose_at_joint_angles(plate), {-Eigen::Vector3d::UnitZ(), obs, earth}, 0, nullptr);
+      engine->render(pose_model(plate), {-Eigen::Vector3d::UnitZ(), obs, earth}, 0, nullptr);
   const double e_earth = full_earth_irradiance(0.3, 100.0);
   CHECK(e_earth == Approx(2.0 / 3.0 * 0.3 * 1e-4).epsilon(0.01));  // the far-field limit, as a sanity check
   const double ref = 0.5 / M_PI * e_earth * 1.0 * obs.z();
@@ -281,7 +282,7 @@ TEST_CASE("Earthshine on a plate facing the full Earth matches a quadrature with
   // without Earthshine the front is dark
   s.earthshine = false;
   CHECK(make_path_tracer(plate, lib, s)
-            ->render(pose_at_joint_angles(plate), {-Eigen::Vector3d::UnitZ(), obs, earth}, 0, nullptr)
+            ->render(pose_model(plate), {-Eigen::Vector3d::UnitZ(), obs, earth}, 0, nullptr)
             .bands[0]
             .intensity_m2 == 0.0);
 }

@@ -1,0 +1,36 @@
+#include "renderer/integrator/make_render_engine.hpp"
+
+#include "dynamics/core/error.hpp"
+
+namespace glint::render {
+
+namespace {
+
+void check_name(const std::string& name) {
+  for (const auto& n : render_engine_names())
+    if (n == name) return;
+  std::string known;
+  for (const auto& n : render_engine_names()) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("unknown_engine", "render.engine", "unknown engine '" + name + "' (available: " + known + ")");
+}
+
+}  // namespace
+
+const std::vector<std::string>& render_engine_names() {
+  static const std::vector<std::string> names{"pathtrace"};
+  return names;
+}
+
+void validate_engine_settings(const std::string& engine, const RenderSettings& settings) {
+  check_name(engine);
+  validate_common_settings(settings);
+  if (engine == "pathtrace") validate_path_trace_settings(settings);
+}
+
+std::unique_ptr<RenderEngine> make_render_engine(const std::string& name, const Model& model,
+                                                 const MaterialLibrary& materials, const RenderSettings& settings) {
+  validate_engine_settings(name, settings);
+  return make_path_tracer(model, materials, settings);
+}
+
+}  // namespace glint::render
