@@ -15,6 +15,7 @@
 #include "renderer/integrator/render_settings.hpp"
 #include "renderer/material/material.hpp"
 #include "renderer/model/model.hpp"
+#include "renderer/sampling/sample_key.hpp"
 
 namespace glint::render {
 
@@ -54,12 +55,12 @@ struct RenderResult {
 /// An engine owns whatever per-thread state it needs: the path tracer shares read-only BVHs;
 /// the raster engine keeps one OpenGL (OSMesa) context per calling thread, because a GL context
 /// is current on one thread at a time and must never be shared. The result is a pure function
-/// of (model, settings, pose, view, epoch_index) — bit-identical for any thread count.
+/// of (model, settings, pose, view, key) — bit-identical for any thread count.
 class RenderEngine {
  public:
   virtual ~RenderEngine() = default;
-  /// Renders one epoch (see the contract above). `images` may be null.
-  virtual RenderResult render(const Pose& pose, const ViewGeometry& view, std::uint64_t epoch_index,
+  /// Renders one epoch of one curve (see the contract above; `key` = {curve, epoch}). `images` may be null.
+  virtual RenderResult render(const Pose& pose, const ViewGeometry& view, SampleKey key,
                               FrameImages* images) const = 0;
   virtual const RenderSettings& settings() const = 0;
 };
