@@ -145,4 +145,28 @@ std::vector<std::string> write_frame(const std::string& path, const FrameImages&
   throw InputError("invalid_value", "--out", "image file must end in .exr or .png, got '" + path + "'");
 }
 
+void write_png_rgb(const std::string& path, int width, int height, const std::vector<unsigned char>& rgb) {
+  if (rgb.size() != static_cast<size_t>(width) * height * 3 || width < 1 || height < 1)
+    throw ComputeError("image_write", "cannot write " + path + ": the image has no pixels");
+  const std::filesystem::path p(path);
+  if (!p.parent_path().empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(p.parent_path(), ec);
+    if (ec) throw ComputeError("image_write", "cannot create folder " + p.parent_path().string() + ": " + ec.message());
+  }
+  cv::Mat bgr(height, width, CV_8UC3);
+  for (size_t i = 0; i < rgb.size(); i += 3) {
+    bgr.data[i] = rgb[i + 2];
+    bgr.data[i + 1] = rgb[i + 1];
+    bgr.data[i + 2] = rgb[i];
+  }
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path, bgr);
+  } catch (const cv::Exception& e) {
+    throw ComputeError("image_write", "cannot write " + path + ": " + e.what());
+  }
+  if (!ok) throw ComputeError("image_write", "cannot write " + path);
+}
+
 }  // namespace glint::render

@@ -31,6 +31,9 @@ std::vector<float> read_exr(const std::string& path, int& width, int& height);
 /// bluer band). InputError for another extension.
 std::vector<std::string> write_frame(const std::string& path, const FrameImages& frame, const ImageOptions& options);
 
+/// Writes an 8-bit RGB image (row 0 at the top, R G B per pixel) as PNG. ComputeError on failure.
+void write_png_rgb(const std::string& path, int width, int height, const std::vector<unsigned char>& rgb);
+
 /// 8-bit tone-mapped image (BGR, OpenCV order) of `frame`, as write_frame's PNG.
 std::vector<unsigned char> tone_map(const FrameImages& frame, const ImageOptions& options);
 

@@ -1,6 +1,9 @@
 #include "renderer/integrator/make_render_engine.hpp"
 
 #include "dynamics/core/error.hpp"
+#if GLINT_HAVE_RASTER
+#include "renderer/raster/raster_engine.hpp"
+#endif
 
 namespace glint::render {
 
@@ -11,13 +14,17 @@ void check_name(const std::string& name) {
     if (n == name) return;
   std::string known;
   for (const auto& n : render_engine_names()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError("unknown_engine", "render.engine", "unknown engine '" + name + "' (available: " + known + ")");
+  throw InputError("invalid_value", "render.engine", "unknown engine '" + name + "' (available: " + known + ")");
 }
 
 }  // namespace
 
 const std::vector<std::string>& render_engine_names() {
-  static const std::vector<std::string> names{"pathtrace"};
+#if GLINT_HAVE_RASTER
+  static const std::vector<std::string> names{"pathtrace", "raster"};
+#else
+  static const std::vector<std::string> names{"pathtrace"};  // built without OSMesa
+#endif
   return names;
 }
 
@@ -30,6 +37,9 @@ void validate_engine_settings(const std::string& engine, const RenderSettings& s
 std::unique_ptr<RenderEngine> make_render_engine(const std::string& name, const Model& model,
                                                  const MaterialLibrary& materials, const RenderSettings& settings) {
   validate_engine_settings(name, settings);
+#if GLINT_HAVE_RASTER
+  if (name == "raster") return make_raster_engine(model, materials, settings);
+#endif
   return make_path_tracer(model, materials, settings);
 }
 

@@ -10,6 +10,10 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -18,6 +22,10 @@
 #include "dynamics/core/error.hpp"
 #include "renderer/film/image_io.hpp"
 #include "renderer/integrator/make_render_engine.hpp"
+#include "renderer/model/mass_properties.hpp"
+#if GLINT_HAVE_RASTER
+#include "renderer/raster/raster_engine.hpp"
+#endif
 #include "renderer/material/material.hpp"
 #include "renderer/scene/primitives.hpp"
 #include "server/cli/commands.hpp"
@@ -33,6 +41,12 @@ namespace {
 using nlohmann::json;
 using namespace glint::render;
 
+struct OverlayText {  // what the overlay view writes beside the geometry
+  std::vector<std::string> lines;
+  JointAngles angles;
+  std::optional<Eigen::Vector3d> omega_body_radps;
+};
+
 struct RenderOptions {
   std::string scenario, epoch;
   std::string engine;  ///< "" = the scenario's, else setting::engine_default
@@ -46,6 +60,7 @@ struct RenderOptions {
   double exposure = 0.0;
   bool false_colour = false;
   bool variance = false;
+  std::string view;  ///< debug view (raster engine): shaded | normals | parts | wire | overlay
   std::string earth_dir;
   double earth_distance_m = 0.0;
 };
@@ -116,6 +131,58 @@ ImageOptions image_options(const RenderOptions& o) {
   return io;
 }
 
+std::string fixed(double v, int digits) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+std::string sci(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
+// --view: one debug image from the raster engine, written as PNG; the JSON names it.
+void draw_debug_view(const RenderOptions& o, const Model& model, const MaterialLibrary& materials,
+                     const RenderSettings& s, const Pose& pose, const ViewGeometry& view, OverlayText text, json& out) {
+#if GLINT_HAVE_RASTER
+  const DebugView kind = parse_debug_view(o.view, "--view");
+  if (o.out.out.empty()) throw InputError("missing_option", "--out", "--view needs --out FILE.png");
+  if (std::filesystem::path(o.out.out).extension() != ".png")
+    throw InputError("invalid_value", "--out", "a view is written as PNG: expected FILE.png, got '" + o.out.out + "'");
+  RenderSettings rs = s;
+  rs.earthshine = false;  // the raster engine draws direct sunlight only
+  const auto engine = make_raster_engine(model, materials, rs);
+  const RenderResult r = engine->render(pose, view, 0, nullptr);
+  OverlayInfo info;
+  info.text = text.lines;
+  for (size_t b = 0; b < s.bands.size(); ++b)
+    info.text.push_back("I_" + s.bands[b] + " = " + sci(r.bands[b].intensity_m2) + " m^2 (raster)");
+  if (!model.parts.empty() && model.mass.mass_kg > 0.0) {
+    const MassState ms = mass_properties_at(model, text.angles.empty() ? JointAngles{} : text.angles);
+    info.principal_axes = ms.body_from_principal;
+    info.com_body_m = ms.com_body_m;
+    if (text.omega_body_radps && text.omega_body_radps->norm() > 0.0) {
+      const Eigen::Vector3d h = ms.inertia_body_kgm2 * *text.omega_body_radps;
+      info.h_body = h.normalized();
+      const double hn = h.norm(), w = text.omega_body_radps->norm();
+      const double id = hn * hn / (2.0 * 0.5 * text.omega_body_radps->dot(ms.inertia_body_kgm2 * *text.omega_body_radps));
+      info.text.push_back("|H| = " + sci(hn) + " kg m^2/s, |w| = " + sci(w) + " rad/s, I_d = " + sci(id) + " kg m^2");
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const RgbImage img = engine->draw_view(kind, pose, view, info);
+  write_png_rgb(o.out.out, img.width, img.height, img.rgb);
+  out["view"] = o.view;
+  out["images"] = {o.out.out};
+  out["view_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+#else
+  (void)model, (void)materials, (void)s, (void)pose, (void)view, (void)text, (void)out;
+  throw InputError("invalid_value", "--view", "this build has no raster engine (OSMesa was not found)");
+#endif
+}
+
 // --scenario F [--epoch T]: the view the light-curve pipeline renders at that epoch (geometry,
 // light time, attitude, articulation), with the scenario's render settings.
 void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
@@ -137,11 +204,23 @@ void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
     threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(o.threads));
   server::Simulation sim(sc, server::SimulationOptions{assets_dir(g), o.threads});
   FrameImages images;
-  server::Simulation::Frame f = sim.render_frame(0, o.out.out.empty() ? nullptr : &images);
+  const bool want_images = !o.out.out.empty() && o.view.empty();
+  server::Simulation::Frame f = sim.render_frame(0, want_images ? &images : nullptr);
   json out = summary(sc.render.engine, sc.object.model, sc.render, f.result, f.sun_dir_body, f.obs_dir_body,
                      sc.render.seed);
   out["epoch_utc"] = format_iso8601_utc(sc.time.start);
-  if (!o.out.out.empty()) out["images"] = write_frame(o.out.out, images, image_options(o));
+  if (!o.view.empty()) {
+    OverlayText t;
+    t.lines = {sc.object.model + "  " + format_iso8601_utc(sc.time.start),
+               "phase " + fixed(f.phase_angle_deg, 2) + " deg, range " + fixed(f.range_m / 1e3, 1) + " km",
+               "attitude " + sc.attitude.model};
+    t.angles = f.angles;
+    t.omega_body_radps = f.omega_body_radps;
+    draw_debug_view(o, sim.model(), sim.materials(), sc.render, f.pose, {f.sun_dir_body, f.obs_dir_body, std::nullopt},
+                    t, out);
+  } else if (!o.out.out.empty()) {
+    out["images"] = write_frame(o.out.out, images, image_options(o));
+  }
   std::cout << out.dump(2) << "\n";
 }
 
@@ -154,7 +233,9 @@ void run(const GlobalOptions& g, const RenderOptions& o) {
   // picks a deterministic image "up" (OrthoCamera).
   const Eigen::Vector3d sun = parse_vector(o.sun_dir, "--sun-dir");
   const Eigen::Vector3d obs = parse_vector(o.obs_dir, "--obs-dir");
-  const std::string engine_name = o.engine.empty() ? setting::engine_default : o.engine;
+  const std::string engine_name = !o.engine.empty() ? o.engine : !o.view.empty() ? "raster" : setting::engine_default;
+  if (!o.view.empty() && engine_name != "raster")
+    throw InputError("invalid_value", "--view", "debug views come from the raster engine (--engine raster)");
   RenderSettings s = o.settings;
   s.bands = split(o.bands);
   try {
@@ -177,6 +258,17 @@ void run(const GlobalOptions& g, const RenderOptions& o) {
   if (o.threads > 0)
     threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     static_cast<size_t>(o.threads));
+  if (!o.view.empty()) {
+    json out = summary(engine_name, o.model, s, RenderResult{std::vector<BandIntensity>(s.bands.size()), 0, 0, 0, 0, 0, 0},
+                       sun, obs, s.seed);
+    OverlayText t;
+    t.lines = {o.model, "phase " + fixed(out["phase_angle_deg"].get<double>(), 2) + " deg"};
+    t.angles = rm.angles;
+    draw_debug_view(o, rm.model, materials, s, rm.pose, view, t, out);
+    out.erase("bands"), out.erase("render_s"), out.erase("spp"), out.erase("rays");
+    std::cout << out.dump(2) << "\n";
+    return;
+  }
   const auto engine = make_render_engine(engine_name, rm.model, materials, s);
   FrameImages images;
   const RenderResult r = engine->render(rm.pose, view, 0, o.out.out.empty() ? nullptr : &images);
@@ -212,6 +304,11 @@ Command add_render_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option(setting::resolution.flag, o->settings.resolution, setting::resolution.help)->capture_default_str();
   add_compute_options(*cmd, o->threads, o->settings.seed);
   add_output_options(*cmd, o->out, false);
+  std::string views;
+#if GLINT_HAVE_RASTER
+  for (const auto& n : debug_view_names()) views += (views.empty() ? "" : "|") + n;
+#endif
+  cmd->add_option("--view", o->view, "Debug view from the raster engine (" + views + "), written to --out FILE.png");
   cmd->add_option("--exposure", o->exposure, "PNG: radiance [1/sr] mapped to white (0 = automatic)");
   cmd->add_flag("--false-colour", o->false_colour, "PNG: inferno colour map of log radiance");
   cmd->add_flag("--variance", o->variance, "EXR: also write variance and sample-count images");

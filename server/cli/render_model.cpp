@@ -7,7 +7,7 @@ namespace glint::cli {
 
 RenderModel load_render_model(const GlobalOptions& global, const std::string& name, const std::string& articulation,
                               const Eigen::Vector3d& sun_dir_body) {
-  RenderModel rm{render::resolve_model(assets_dir(global), name, "--model"), {}};
+  RenderModel rm{render::resolve_model(assets_dir(global), name, "--model"), {}, {}};
   // --articulation over the defaults (preset); Sun-tracking joints not named there turn to
   // the Sun, as an active satellite's arrays do. Table laws keep their default angle (no time).
   render::JointAngles angles = render::parse_joint_angles(rm.model, articulation, "--articulation");
@@ -18,6 +18,7 @@ RenderModel load_render_model(const GlobalOptions& global, const std::string& na
       angles[j] = render::sun_tracking_angle(rm.model, static_cast<int>(j), angles, sun_dir_body);
   }
   rm.pose = render::pose_model(rm.model, angles);
+  rm.angles = angles;
   return rm;
 }
 

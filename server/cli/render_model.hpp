@@ -13,6 +13,7 @@ namespace glint::cli {
 struct RenderModel {
   render::Model model;
   render::Pose pose;
+  render::JointAngles angles;  ///< the pose's joint angles [rad]
 };
 
 /// InputError naming --model / --articulation for an unknown model or joint.

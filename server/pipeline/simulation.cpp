@@ -222,6 +222,10 @@ Simulation::Frame Simulation::render_frame(std::size_t index, render::FrameImage
   f.sun_dir_body = v.sun_dir_body;
   f.obs_dir_body = v.obs_dir_body;
   f.phase_angle_deg = v.geometry.phase_angle_rad * kRad2Deg;
+  f.pose = v.pose;
+  f.angles = v.angles;
+  f.omega_body_radps = v.attitude.omega_B_radps;
+  f.range_m = v.geometry.range_m;
   return f;
 }
 

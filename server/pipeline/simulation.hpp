@@ -66,7 +66,13 @@ class Simulation {
     render::RenderResult result;
     Eigen::Vector3d sun_dir_body, obs_dir_body;
     double phase_angle_deg = 0.0;
+    // what a debug view (glint render --view) draws and annotates
+    render::Pose pose;
+    render::JointAngles angles;
+    Eigen::Vector3d omega_body_radps = Eigen::Vector3d::Zero();
+    double range_m = 0.0;
   };
+  const render::MaterialLibrary& materials() const { return *materials_; }
   Frame render_frame(std::size_t index, render::FrameImages* images) const;
   StageTimes stage_times() const;
 
