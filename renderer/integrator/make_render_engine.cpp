@@ -32,6 +32,9 @@ void validate_engine_settings(const std::string& engine, const RenderSettings& s
   check_name(engine);
   validate_common_settings(settings);
   if (engine == "pathtrace") validate_path_trace_settings(settings);
+  if (engine == "raster" && settings.earthshine)
+    throw InputError("invalid_value", "earthshine", "the raster engine has no Earthshine (direct sunlight only); "
+                                                    "use engine pathtrace");
 }
 
 std::unique_ptr<RenderEngine> make_render_engine(const std::string& name, const Model& model,

@@ -45,6 +45,19 @@ check "Lambert sphere at 0° phase within 1% of 2ρR²/3 = 0.333333 (got $Z)" \
 za=$("$GLINT" render --model builtin:plate --sun-dir 0,0,1 --obs-dir 0,0,-1 --spp 4 --resolution 16)
 check "180° phase (anti-parallel) renders" "grep -q '\"intensity_m2\"' <<<\"\$za\""
 
+# Raster engine: the Lambert sphere's closed form, every debug view as a PNG, scenario mode.
+rs=$("$GLINT" render --engine raster --model builtin:sphere --sun-dir 0,0,1 --obs-dir 0,1,1 --resolution 128)
+RI=$(grep -m1 '"intensity_m2"' <<<"$rs" | sed 's/.*: \([-0-9.e]*\).*/\1/')
+check "raster Lambert sphere at 45° within 1% of 0.251915 (got $RI)" \
+  "awk -v i=$RI 'BEGIN { exit !(i > 0.251915 * 0.99 && i < 0.251915 * 1.01) }'"
+for v in shaded normals parts wire overlay; do
+  "$GLINT" render --model goes8 --sun-dir 0.3,-0.5,0.8 --obs-dir 0.4,-0.9,0.3 --view $v --resolution 96 \
+    --out "$TMP/v_$v.png" >/dev/null
+  check "view $v written as PNG" "[ -s $TMP/v_$v.png ] && head -c 8 $TMP/v_$v.png | grep -q PNG"
+done
+"$GLINT" render --scenario "$SRC/assets/scenarios/demo.json" --engine raster --view overlay --out "$TMP/sc.png" >/dev/null
+check "scenario overlay view" "[ -s $TMP/sc.png ]"
+
 bad() {  # name, expected flag in message, args...
   local name="$1" flag="$2"; shift 2
   "$GLINT" render "$@" >/dev/null 2>"$TMP/err"; local rc=$?
@@ -65,4 +78,8 @@ bad "unknown engine" --engine "${base[@]}" --engine raster9
 bad "max depth above the table's range" --max-depth "${base[@]}" --max-depth 1000000
 bad "resolution above the table's range" --resolution "${base[@]}" --resolution 16385
 bad "bad image extension" --out "${base[@]}" --out "$TMP/x.jpg"
+bad "unknown view" --view "${base[@]}" --view xray --out "$TMP/x.png"
+bad "view without --out" --out "${base[@]}" --view shaded
+bad "view with the path tracer" --view "${base[@]}" --engine pathtrace --view shaded --out "$TMP/x.png"
+bad "raster with Earthshine" --earthshine "${base[@]}" --engine raster --earthshine --earth-dir 0,1,0 --earth-distance-m 4e7
 exit $fail
