@@ -10,6 +10,10 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -17,7 +21,11 @@
 
 #include "dynamics/core/error.hpp"
 #include "renderer/film/image_io.hpp"
-#include "renderer/integrator/render_engine.hpp"
+#include "renderer/integrator/make_render_engine.hpp"
+#include "renderer/model/mass_properties.hpp"
+#if GLINT_HAVE_RASTER
+#include "renderer/raster/raster_engine.hpp"
+#endif
 #include "renderer/material/material.hpp"
 #include "renderer/scene/primitives.hpp"
 #include "server/cli/commands.hpp"
@@ -33,27 +41,28 @@ namespace {
 using nlohmann::json;
 using namespace glint::render;
 
+struct OverlayText {  // what the overlay view writes beside the geometry
+  std::vector<std::string> lines;
+  JointAngles angles;
+  std::optional<Eigen::Vector3d> omega_body_radps;
+};
+
 struct RenderOptions {
   std::string scenario, epoch;
-  std::string engine = "pathtrace";
+  std::string engine;  ///< "" = the scenario's, else setting::engine_default
   std::string model;
   std::string sun_dir, obs_dir;
   std::string articulation;
   std::string bands = "V";
-  RenderSettings settings = flag_defaults();  ///< the flags bind straight to the renderer's settings
+  RenderSettings settings;  ///< the flags bind straight to the renderer's settings (defaults: its table)
   int threads = 0;
   OutputOptions out;
   double exposure = 0.0;
   bool false_colour = false;
   bool variance = false;
+  std::string view;  ///< debug view (raster engine): shaded | normals | parts | wire | overlay
   std::string earth_dir;
   double earth_distance_m = 0.0;
-
-  static RenderSettings flag_defaults() {
-    RenderSettings d;
-    d.spp = 16;
-    return d;
-  }
 };
 
 Eigen::Vector3d parse_vector(const std::string& text, const std::string& flag) {
@@ -85,13 +94,9 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
-// Settings errors name the CLI flag instead of the struct field.
-std::string flag_of(const std::string& field) {
-  if (field == "target_rel_noise") return "--target-noise";
-  if (field == "max_spp") return "--max-spp";
-  if (field == "max_depth") return "--max-depth";
-  if (field == "earth_albedo") return "--earth-albedo";
-  return "--" + field;
+// Settings errors name the CLI flag instead of the table key ("render.engine": --engine).
+[[noreturn]] void rethrow_as_flag(const InputError& e) {
+  throw InputError(e.code(), e.where() == "render.engine" ? "--engine" : flag_of_setting(e.where()), e.message());
 }
 
 json summary(const std::string& engine, const std::string& model, const RenderSettings& s, const RenderResult& r,
@@ -126,10 +131,70 @@ ImageOptions image_options(const RenderOptions& o) {
   return io;
 }
 
+std::string fixed(double v, int digits) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+std::string sci(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
+// --view: one debug image from the raster engine, written as PNG; the JSON names it.
+void draw_debug_view(const RenderOptions& o, const Model& model, const MaterialLibrary& materials,
+                     const RenderSettings& s, const Pose& pose, const ViewGeometry& view, OverlayText text, json& out) {
+#if GLINT_HAVE_RASTER
+  const DebugView kind = parse_debug_view(o.view, "--view");
+  if (o.out.out.empty()) throw InputError(ErrorCode::missing_field, "--out", "--view needs --out FILE.png");
+  if (std::filesystem::path(o.out.out).extension() != ".png")
+    throw InputError(ErrorCode::invalid_value, "--out", "a view is written as PNG: expected FILE.png, got '" + o.out.out + "'");
+  RenderSettings rs = s;
+  rs.earthshine = false;  // the raster engine draws direct sunlight only
+  const auto engine = make_raster_engine(model, materials, rs);
+  const RenderResult r = engine->render(pose, view, 0, nullptr);
+  OverlayInfo info;
+  info.text = text.lines;
+  for (size_t b = 0; b < s.bands.size(); ++b)
+    info.text.push_back("I_" + s.bands[b] + " = " + sci(r.bands[b].intensity_m2) + " m^2 (raster)");
+  if (!model.parts.empty() && model.mass.mass_kg > 0.0) {
+    const MassState ms = mass_properties_at(model, text.angles.empty() ? JointAngles{} : text.angles);
+    info.principal_axes = ms.body_from_principal;
+    info.com_body_m = ms.com_body_m;
+    if (text.omega_body_radps && text.omega_body_radps->norm() > 0.0) {
+      const Eigen::Vector3d h = ms.inertia_body_kgm2 * *text.omega_body_radps;
+      info.h_body = h.normalized();
+      const double hn = h.norm(), w = text.omega_body_radps->norm();
+      const double id = hn * hn / (2.0 * 0.5 * text.omega_body_radps->dot(ms.inertia_body_kgm2 * *text.omega_body_radps));
+      info.text.push_back("|H| = " + sci(hn) + " kg m^2/s, |w| = " + sci(w) + " rad/s, I_d = " + sci(id) + " kg m^2");
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const RgbImage img = engine->draw_view(kind, pose, view, info);
+  write_png_rgb(o.out.out, img.width, img.height, img.rgb);
+  out["view"] = o.view;
+  out["images"] = {o.out.out};
+  out["view_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+#else
+  (void)model, (void)materials, (void)s, (void)pose, (void)view, (void)text, (void)out;
+  throw InputError(ErrorCode::invalid_value, "--view", "this build has no raster engine (OSMesa was not found)");
+#endif
+}
+
 // --scenario F [--epoch T]: the view the light-curve pipeline renders at that epoch (geometry,
 // light time, attitude, articulation), with the scenario's render settings.
 void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
   server::Scenario sc = server::load_scenario_file(o.scenario);
+  if (!o.engine.empty()) {
+    try {
+      validate_engine_settings(o.engine, sc.render);
+    } catch (const InputError& e) {
+      rethrow_as_flag(e);
+    }
+    sc.render.engine = o.engine;
+  }
   if (!o.epoch.empty()) {
     sc.time.start = parse_iso8601_utc(o.epoch, "--epoch");
     sc.time.offsets_s = {0.0};
@@ -139,11 +204,23 @@ void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
     threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(o.threads));
   server::Simulation sim(sc, server::SimulationOptions{assets_dir(g), o.threads});
   FrameImages images;
-  server::Simulation::Frame f = sim.render_frame(0, o.out.out.empty() ? nullptr : &images);
-  json out = summary("pathtrace", sc.object.model, server::render_settings(sc.render), f.result, f.sun_dir_body,
-                     f.obs_dir_body, sc.render.seed);
+  const bool want_images = !o.out.out.empty() && o.view.empty();
+  server::Simulation::Frame f = sim.render_frame(0, want_images ? &images : nullptr);
+  json out = summary(sc.render.engine, sc.object.model, sc.render, f.result, f.sun_dir_body, f.obs_dir_body,
+                     sc.render.seed);
   out["epoch_utc"] = format_iso8601_utc(sc.time.start);
-  if (!o.out.out.empty()) out["images"] = write_frame(o.out.out, images, image_options(o));
+  if (!o.view.empty()) {
+    OverlayText t;
+    t.lines = {sc.object.model + "  " + format_iso8601_utc(sc.time.start),
+               "phase " + fixed(f.phase_angle_deg, 2) + " deg, range " + fixed(f.range_m / 1e3, 1) + " km",
+               "attitude " + sc.attitude.model};
+    t.angles = f.angles;
+    t.omega_body_radps = f.omega_body_radps;
+    draw_debug_view(o, sim.model(), sim.materials(), sc.render, f.pose, {f.sun_dir_body, f.obs_dir_body, std::nullopt},
+                    t, out);
+  } else if (!o.out.out.empty()) {
+    out["images"] = write_frame(o.out.out, images, image_options(o));
+  }
   std::cout << out.dump(2) << "\n";
 }
 
@@ -152,21 +229,19 @@ void run(const GlobalOptions& g, const RenderOptions& o) {
   if (!o.epoch.empty()) throw InputError(ErrorCode::missing_field, "--epoch", "needs --scenario");
   for (auto [value, flag] : {std::pair{&o.model, "--model"}, {&o.sun_dir, "--sun-dir"}, {&o.obs_dir, "--obs-dir"}})
     if (value->empty()) throw InputError(ErrorCode::missing_field, flag, "required (or give --scenario F [--epoch T])");
-  if (o.engine != "pathtrace")
-    throw InputError(ErrorCode::invalid_value, "--engine", "unknown engine '" + o.engine + "' (available: pathtrace)");
+  // (Anti)parallel Sun and observer directions are legitimate (zero phase): the camera then
+  // picks a deterministic image "up" (OrthoCamera).
   const Eigen::Vector3d sun = parse_vector(o.sun_dir, "--sun-dir");
   const Eigen::Vector3d obs = parse_vector(o.obs_dir, "--obs-dir");
-  // The image's orientation is set by the phase plane (Sun direction projected on the image),
-  // which (anti)parallel directions leave undefined.
-  if (sun.cross(obs).norm() < 1e-9)
-    throw InputError(ErrorCode::invalid_value, "--obs-dir", "is parallel to --sun-dir (phase angle 0° or 180°): the phase "
-                                                   "plane is undefined; tilt one direction slightly");
+  const std::string engine_name = !o.engine.empty() ? o.engine : !o.view.empty() ? "raster" : setting::engine_default;
+  if (!o.view.empty() && engine_name != "raster")
+    throw InputError(ErrorCode::invalid_value, "--view", "debug views come from the raster engine (--engine raster)");
   RenderSettings s = o.settings;
   s.bands = split(o.bands);
   try {
-    validate_render_settings(s);
+    validate_engine_settings(engine_name, s);
   } catch (const InputError& e) {
-    throw InputError(e.code(), flag_of(e.where()), e.message());
+    rethrow_as_flag(e);
   }
   ViewGeometry view{sun, obs, std::nullopt};
   if (s.earthshine) {
@@ -183,11 +258,22 @@ void run(const GlobalOptions& g, const RenderOptions& o) {
   if (o.threads > 0)
     threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     static_cast<size_t>(o.threads));
-  const auto engine = make_path_tracer(rm.model, materials, s);
+  if (!o.view.empty()) {
+    json out = summary(engine_name, o.model, s, RenderResult{std::vector<BandIntensity>(s.bands.size()), 0, 0, 0, 0, 0, 0},
+                       sun, obs, s.seed);
+    OverlayText t;
+    t.lines = {o.model, "phase " + fixed(out["phase_angle_deg"].get<double>(), 2) + " deg"};
+    t.angles = rm.angles;
+    draw_debug_view(o, rm.model, materials, s, rm.pose, view, t, out);
+    out.erase("bands"), out.erase("render_s"), out.erase("spp"), out.erase("rays");
+    std::cout << out.dump(2) << "\n";
+    return;
+  }
+  const auto engine = make_render_engine(engine_name, rm.model, materials, s);
   FrameImages images;
   const RenderResult r = engine->render(rm.pose, view, 0, o.out.out.empty() ? nullptr : &images);
 
-  json out = summary(o.engine, o.model, s, r, sun, obs, s.seed);
+  json out = summary(engine_name, o.model, s, r, sun, obs, s.seed);
   if (!o.out.out.empty()) out["images"] = write_frame(o.out.out, images, image_options(o));
   std::cout << out.dump(2) << "\n";
 }
@@ -197,7 +283,9 @@ void run(const GlobalOptions& g, const RenderOptions& o) {
 Command add_render_command(CLI::App& app, const GlobalOptions& global) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "Render one view of a model; print per-band intensity (JSON)");
-  cmd->add_option("--engine", o->engine, "Rendering engine (pathtrace)")->capture_default_str();
+  std::string engines;
+  for (const auto& n : render_engine_names()) engines += (engines.empty() ? "" : ", ") + n;
+  cmd->add_option("--engine", o->engine, "Rendering engine (" + engines + "; default pathtrace, or the scenario's)");
   auto* scen = cmd->add_option("--scenario", o->scenario, "Render the view a scenario sees (instead of --model/--sun-dir/--obs-dir)")
                    ->check(CLI::ExistingFile);
   cmd->add_option("--epoch", o->epoch, "With --scenario: ISO-8601 UTC instant (default: the scenario's first epoch)");
@@ -207,20 +295,27 @@ Command add_render_command(CLI::App& app, const GlobalOptions& global) {
   scen->excludes(model)->excludes(sun)->excludes(obs);
   cmd->add_option("--articulation", o->articulation, "Joint angles joint=deg,... (default: the model's)");
   cmd->add_option("--bands", o->bands, "Bands, comma-separated (U B V R I g r i z clear)")->capture_default_str();
-  cmd->add_option("--spp", o->settings.spp, "Samples per pixel (even; first pass with --target-noise)")->capture_default_str();
-  cmd->add_option("--target-noise", o->settings.target_rel_noise, "Adaptive: target 1σ relative error per band (0 = off)");
-  cmd->add_option("--max-spp", o->settings.max_spp, "Adaptive: samples per pixel budget")->capture_default_str();
-  cmd->add_option("--max-depth", o->settings.max_depth, "Surface interactions per path (1 = direct only)")->capture_default_str();
-  cmd->add_option("--resolution", o->settings.resolution, "Pixels on the longer image side")->capture_default_str();
+  // Names, defaults and ranges: the renderer's table (render_settings.hpp), shared with scenarios;
+  // the ranges are checked by validate_engine_settings so the message matches a scenario's.
+  cmd->add_option(setting::spp.flag, o->settings.spp, setting::spp.help)->capture_default_str();
+  cmd->add_option(setting::target_noise.flag, o->settings.target_rel_noise, setting::target_noise.help)->capture_default_str();
+  cmd->add_option(setting::max_spp.flag, o->settings.max_spp, setting::max_spp.help)->capture_default_str();
+  cmd->add_option(setting::max_depth.flag, o->settings.max_depth, setting::max_depth.help)->capture_default_str();
+  cmd->add_option(setting::resolution.flag, o->settings.resolution, setting::resolution.help)->capture_default_str();
   add_compute_options(*cmd, o->threads, o->settings.seed);
   add_output_options(*cmd, o->out, false);
+  std::string views;
+#if GLINT_HAVE_RASTER
+  for (const auto& n : debug_view_names()) views += (views.empty() ? "" : "|") + n;
+#endif
+  cmd->add_option("--view", o->view, "Debug view from the raster engine (" + views + "), written to --out FILE.png");
   cmd->add_option("--exposure", o->exposure, "PNG: radiance [1/sr] mapped to white (0 = automatic)");
   cmd->add_flag("--false-colour", o->false_colour, "PNG: inferno colour map of log radiance");
   cmd->add_flag("--variance", o->variance, "EXR: also write variance and sample-count images");
   cmd->add_flag("--earthshine", o->settings.earthshine, "Add light from the sunlit Earth (Lambertian sphere)");
   cmd->add_option("--earth-dir", o->earth_dir, "Direction to the Earth centre, body frame, x,y,z");
   cmd->add_option("--earth-distance-m", o->earth_distance_m, "Distance to the Earth centre [m]");
-  cmd->add_option("--earth-albedo", o->settings.earth_albedo, "Lambertian Earth albedo")->capture_default_str();
+  cmd->add_option(setting::earth_albedo.flag, o->settings.earth_albedo, setting::earth_albedo.help)->capture_default_str();
   return {cmd, [&global, o] { run(global, *o); }};
 }
 

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "renderer/integrator/render_engine.hpp"
+#include "renderer/model/articulation.hpp"
 #include "renderer/sampling/sampler.hpp"
 #include "scene_builders.hpp"
 
@@ -30,7 +31,7 @@ TEST_CASE("renders of different curves at the same epoch differ only by noise", 
   s.spp = 8;
   s.resolution = 32;
   const auto engine = make_path_tracer(sphere, lib, s);
-  const Pose pose = pose_at_joint_angles(sphere);
+  const Pose pose = pose_model(sphere);
   const ViewGeometry view{Eigen::Vector3d::UnitZ(), Eigen::Vector3d(1, 0, 1).normalized(), std::nullopt};
   const auto c0 = engine->render(pose, view, SampleKey{0, 3}, nullptr).bands[0];
   const auto c0_again = engine->render(pose, view, 3, nullptr).bands[0];
