@@ -18,7 +18,9 @@
 #include "dynamics/core/progress.hpp"
 #include "dynamics/util/json_reader.hpp"
 #include "server/cli/commands.hpp"
+#include "glint/version.hpp"
 #include "server/cli/global_options.hpp"
+#include "server/output/table_writer.hpp"
 #include "renderer/model/articulation.hpp"
 #include "server/pipeline/attitude_setup.hpp"
 #include "server/pipeline/scenario_objects.hpp"
@@ -32,20 +34,12 @@ struct AttitudeCommandOptions {
   OutputOptions output;
 };
 
-std::string num(double v, int digits = 15) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  std::ostringstream os;
-  os << std::setprecision(digits) << v;
-  return os.str();
-}
-
 void run_attitude(const AttitudeCommandOptions& opt, const GlobalOptions& global) {
   const std::string assets = assets_dir(global);
   const server::Scenario scenario = server::load_scenario_file(opt.scenario);
-  server::check_scenario_references(scenario, assets);
-  const render::Model model = server::load_configured_model(scenario.object, assets);
-  server::AttitudeSetup setup =
-      server::make_attitude_setup(scenario, model, render::default_angles(model), server::make_orbit(scenario.orbit));
+  server::ScenarioReferences refs = server::check_scenario_references(scenario, assets);
+  const render::Model& model = refs.object.model;
+  server::AttitudeSetup setup = server::make_attitude_setup(scenario, model, render::default_angles(model), refs.curve.orbit);
   const RigidBody& body = setup.body;
   const auto& env = setup.environment;
   const AttitudeConfig& cfg = setup.config;
@@ -94,45 +88,42 @@ void run_attitude(const AttitudeCommandOptions& opt, const GlobalOptions& global
     if (!file) throw InputError("invalid_value", "--out", "cannot write " + opt.output.out);
   }
   std::ostream& out = opt.output.out.empty() ? std::cout : file;
-  const std::vector<std::string> cols = {"epoch_utc", "t_s", "q_w", "q_x", "q_y", "q_z", "omega_x_radps", "omega_y_radps",
-                                         "omega_z_radps", "h_gcrs_x", "h_gcrs_y", "h_gcrs_z", "kinetic_energy_j", "id_kgm2",
-                                         "omega_e_radps", "alpha_deg", "beta_deg", "mode", "p_phi_s", "p_psi_s",
-                                         "p_psi_over_p_phi"};
-  const bool json = opt.output.format == "json";
-  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-  if (!json) {
-    for (size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i];
-    out << "\n";
-  }
+  // The attitude table (server/output/table_writer.hpp), spelled as the light curve spells it.
+  static const std::vector<std::string> cols = {
+      "epoch_utc", "t_s", "q_w", "q_x", "q_y", "q_z", "omega_body_x_rad_s", "omega_body_y_rad_s", "omega_body_z_rad_s",
+      "h_gcrs_x_kgm2ps", "h_gcrs_y_kgm2ps", "h_gcrs_z_kgm2ps", "kinetic_energy_j", "id_kgm2", "omega_e_radps", "alpha_deg",
+      "beta_deg", "mode", "p_phi_s", "p_psi_s", "p_psi_over_p_phi"};
+  const server::TableText table(opt.output.format == "json" ? server::TableFormat::json : server::TableFormat::csv,
+                                "glint-attitude/1", cols);
+  out << table.head();
+  const double deg = 180.0 / M_PI;
+  std::string line;
   for (size_t k = 0; k < times.size(); ++k) {
     const double t_s = times[k];
     const Epoch t = start + t_s;
     const AttitudeState& a = states[k];
     const EnvironmentSample e = env->at(t);
     const TumblingElements el = tumbling_elements(body, a, t, e.r_sun_gcrs_m - e.r_sat_gcrs_m);
-    const double deg = 180.0 / M_PI;
-    const std::vector<std::string> vals = {
-        format_iso8601_utc(t, 3), num(t_s), num(a.q_BN.w()), num(a.q_BN.x()), num(a.q_BN.y()), num(a.q_BN.z()),
-        num(a.omega_B_radps.x()), num(a.omega_B_radps.y()), num(a.omega_B_radps.z()), num(el.h_gcrs_kgm2ps.x()),
-        num(el.h_gcrs_kgm2ps.y()), num(el.h_gcrs_kgm2ps.z()), num(el.kinetic_energy_j), num(el.i_d_kgm2),
-        num(el.omega_e_radps), num(el.alpha_rad * deg), num(el.beta_rad * deg), to_string(el.mode), num(el.p_phi_s),
-        num(el.p_psi_s), num(el.p_psi_s / el.p_phi_s)};
-    if (json) {
-      nlohmann::ordered_json row;
-      for (size_t i = 0; i < cols.size(); ++i) {
-        if (i == 0 || cols[i] == "mode") row[cols[i]] = vals[i];
-        else {
-          const double v = std::strtod(vals[i].c_str(), nullptr);
-          row[cols[i]] = std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);  // inf → null
-        }
-      }
-      rows.push_back(row);
-    } else {
-      for (size_t i = 0; i < vals.size(); ++i) out << (i ? "," : "") << vals[i];
-      out << "\n";
-    }
+    line.clear();
+    auto row = table.row(line, k);
+    row.text(format_iso8601_utc(t, 6));
+    row.number(t_s);
+    for (double q : {a.q_BN.w(), a.q_BN.x(), a.q_BN.y(), a.q_BN.z()}) row.number(q);
+    for (int i = 0; i < 3; ++i) row.number(a.omega_B_radps[i]);
+    for (int i = 0; i < 3; ++i) row.number(el.h_gcrs_kgm2ps[i]);
+    row.number(el.kinetic_energy_j);
+    row.number(el.i_d_kgm2);
+    row.number(el.omega_e_radps);
+    row.number(el.alpha_rad * deg);
+    row.number(el.beta_rad * deg);
+    row.text(to_string(el.mode));
+    row.number(el.p_phi_s);  // infinite (no precession) -> no value
+    row.number(el.p_psi_s);
+    row.number(el.p_psi_s / el.p_phi_s);
+    row.end();
+    out << line;
   }
-  if (json) out << nlohmann::ordered_json{{"attitude", rows}}.dump(1) << "\n";
+  out << table.tail({{"glint_version", kVersion}, {"scenario", scenario.source}});
 }
 
 }  // namespace

@@ -19,7 +19,9 @@
 #include "dynamics/orbit/tle.hpp"
 #include "dynamics/site/site.hpp"
 #include "server/cli/commands.hpp"
+#include "glint/version.hpp"
 #include "server/cli/global_options.hpp"
+#include "server/output/table_writer.hpp"
 #include "server/pipeline/scenario_objects.hpp"
 #include "server/scenario/scenario_check.hpp"
 
@@ -83,49 +85,45 @@ Site select_site(const GeometryArgs& a, const GlobalOptions& g) {
   return Site::from_degrees("custom", a.lat_deg, a.lon_deg, a.alt_m, "--lat-deg/--lon-deg/--alt-m");
 }
 
-void write_rows(std::ostream& os, const std::vector<EpochGeometry>& rows, const Epoch& start, const std::string& format) {
-  const char* cols[] = {"epoch_utc", "t_s", "r_sat_gcrs_x_m", "r_sat_gcrs_y_m", "r_sat_gcrs_z_m", "v_sat_gcrs_x_mps",
-                        "v_sat_gcrs_y_mps", "v_sat_gcrs_z_mps", "r_sun_gcrs_x_m", "r_sun_gcrs_y_m", "r_sun_gcrs_z_m",
-                        "r_obs_gcrs_x_m", "r_obs_gcrs_y_m", "r_obs_gcrs_z_m", "az_deg", "el_deg", "range_m", "airmass",
-                        "phase_angle_deg", "sunlit_fraction", "sun_el_deg", "light_time_s", "sat_to_sun_gcrs_x",
-                        "sat_to_sun_gcrs_y", "sat_to_sun_gcrs_z", "sat_to_obs_gcrs_x", "sat_to_obs_gcrs_y",
-                        "sat_to_obs_gcrs_z", "sun_range_m"};
-  const size_t ncol = sizeof(cols) / sizeof(cols[0]);
-  const bool json = format == "json";
-  char buf[128];
-  auto num = [&](double v, const char* fmt) -> std::string {
-    if (!std::isfinite(v)) return json ? "null" : "nan";
-    std::snprintf(buf, sizeof buf, fmt, v);
-    return buf;
-  };
-  if (json) os << "{\"columns\":[";
-  for (size_t i = 0; i < ncol; ++i) os << (i ? "," : "") << (json ? "\"" : "") << cols[i] << (json ? "\"" : "");
-  os << (json ? "],\n\"rows\":[\n" : "\n");
+// The geometry table (server/output/table_writer.hpp): one row per epoch, t_s from the grid.
+void write_rows(std::ostream& os, const std::vector<EpochGeometry>& rows, const std::vector<double>& t_s,
+                const std::string& format, const nlohmann::json& metadata) {
+  static const std::vector<std::string> cols = {
+      "epoch_utc", "t_s", "r_sat_gcrs_x_m", "r_sat_gcrs_y_m", "r_sat_gcrs_z_m", "v_sat_gcrs_x_mps",
+      "v_sat_gcrs_y_mps", "v_sat_gcrs_z_mps", "r_sun_gcrs_x_m", "r_sun_gcrs_y_m", "r_sun_gcrs_z_m",
+      "r_obs_gcrs_x_m", "r_obs_gcrs_y_m", "r_obs_gcrs_z_m", "az_deg", "el_deg", "range_m", "airmass",
+      "phase_angle_deg", "sunlit_fraction", "sun_el_deg", "light_time_s", "sat_to_sun_gcrs_x",
+      "sat_to_sun_gcrs_y", "sat_to_sun_gcrs_z", "sat_to_obs_gcrs_x", "sat_to_obs_gcrs_y",
+      "sat_to_obs_gcrs_z", "sun_range_m"};
+  const server::TableText table(format == "json" ? server::TableFormat::json : server::TableFormat::csv,
+                                "glint-geometry/1", cols);
+  os << table.head();
+  std::string line;
   for (size_t r = 0; r < rows.size(); ++r) {
     const EpochGeometry& g = rows[r];
-    std::vector<std::string> v;
-    v.push_back(json ? "\"" + format_iso8601_utc(g.t_obs, 6) + "\"" : format_iso8601_utc(g.t_obs, 6));
-    v.push_back(num(g.t_obs - start, "%.6f"));
-    for (int k = 0; k < 3; ++k) v.push_back(num(g.r_sat_gcrs_m[k], "%.3f"));
-    for (int k = 0; k < 3; ++k) v.push_back(num(g.v_sat_gcrs_mps[k], "%.6f"));
-    for (int k = 0; k < 3; ++k) v.push_back(num(g.r_sun_gcrs_m[k], "%.1f"));
-    for (int k = 0; k < 3; ++k) v.push_back(num(g.r_obs_gcrs_m[k], "%.3f"));
-    v.push_back(num(g.az_rad * kDeg, "%.7f"));
-    v.push_back(num(g.el_rad * kDeg, "%.7f"));
-    v.push_back(num(g.range_m, "%.3f"));
-    v.push_back(num(g.airmass, "%.5f"));
-    v.push_back(num(g.phase_angle_rad * kDeg, "%.7f"));
-    v.push_back(num(g.sunlit_fraction, "%.6f"));
-    v.push_back(num(g.sun_el_rad * kDeg, "%.6f"));
-    v.push_back(num(g.light_time_s, "%.12f"));
-    for (int k = 0; k < 3; ++k) v.push_back(num(g.sat_to_sun_gcrs[k], "%.12f"));
-    for (int k = 0; k < 3; ++k) v.push_back(num(g.sat_to_obs_gcrs[k], "%.12f"));
-    v.push_back(num(g.sun_distance_m, "%.1f"));
-    if (json) os << "[";
-    for (size_t i = 0; i < v.size(); ++i) os << (i ? "," : "") << v[i];
-    os << (json ? (r + 1 < rows.size() ? "],\n" : "]\n") : "\n");
+    line.clear();
+    auto row = table.row(line, r);
+    row.text(format_iso8601_utc(g.t_obs, 6));
+    row.number(t_s[r]);
+    for (int k = 0; k < 3; ++k) row.number(g.r_sat_gcrs_m[k]);
+    for (int k = 0; k < 3; ++k) row.number(g.v_sat_gcrs_mps[k]);
+    for (int k = 0; k < 3; ++k) row.number(g.r_sun_gcrs_m[k]);
+    for (int k = 0; k < 3; ++k) row.number(g.r_obs_gcrs_m[k]);
+    row.number(g.az_rad * kDeg);
+    row.number(g.el_rad * kDeg);
+    row.number(g.range_m);
+    row.number(g.airmass);  // NaN below the horizon: no value
+    row.number(g.phase_angle_rad * kDeg);
+    row.number(g.sunlit_fraction);
+    row.number(g.sun_el_rad * kDeg);
+    row.number(g.light_time_s);
+    for (int k = 0; k < 3; ++k) row.number(g.sat_to_sun_gcrs[k]);
+    for (int k = 0; k < 3; ++k) row.number(g.sat_to_obs_gcrs[k]);
+    row.number(g.sun_distance_m);
+    row.end();
+    os << line;
   }
-  if (json) os << "]}\n";
+  os << table.tail(metadata);
 }
 
 // Verification-driver time list (testcpp.cpp): 0 first, then start..stop by step, and stop itself.
@@ -219,11 +217,12 @@ void run(const GeometryArgs& a, const GlobalOptions& g) {
   if (!a.scenario.empty()) {
     // The scenario's orbit, observer and epochs: the geometry `glint simulate` uses.
     server::Scenario sc = server::load_scenario_file(a.scenario);
-    server::check_scenario_references(sc, assets_dir(g));
-    GeometryCalculator calc(server::make_orbit(sc.orbit), server::make_site(sc.observer, assets_dir(g)));
+    server::ScenarioReferences refs = server::check_scenario_references(sc, assets_dir(g));
+    GeometryCalculator calc(refs.curve.orbit, refs.curve.site);
     std::vector<Epoch> epochs;
     for (double t : sc.time.offsets_s) epochs.push_back(sc.time.start + t);
-    write_rows(*os, calc.at_many(epochs), sc.time.start, a.out.format);
+    write_rows(*os, calc.at_many(epochs), sc.time.offsets_s, a.out.format,
+               {{"glint_version", kVersion}, {"scenario", sc.source}});
     return;
   }
   Tle tle = select_tle(a);
@@ -249,8 +248,11 @@ void run(const GeometryArgs& a, const GlobalOptions& g) {
             nrows, " rows");
 
   std::vector<Epoch> epochs(nrows);
-  for (size_t i = 0; i < nrows; ++i) epochs[i] = start + static_cast<double>(i) * a.cadence_s;
-  write_rows(*os, calc.at_many(epochs), start, a.out.format);
+  std::vector<double> t_s(nrows);
+  for (size_t i = 0; i < nrows; ++i) epochs[i] = start + (t_s[i] = static_cast<double>(i) * a.cadence_s);
+  nlohmann::json site_json = {{"name", site.name}, {"lat_deg", site.lat_rad * kDeg}, {"lon_deg", site.lon_rad * kDeg}, {"alt_m", site.alt_m}};
+  write_rows(*os, calc.at_many(epochs), t_s, a.out.format,
+             {{"glint_version", kVersion}, {"tle", {tle.line1, tle.line2}}, {"site", site_json}, {"light_time", opt.light_time}});
 }
 }  // namespace
 

@@ -11,6 +11,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "server/output/number_format.hpp"
+#include "server/output/table_writer.hpp"
 
 namespace glint::server {
 
@@ -30,65 +31,25 @@ void open_part(std::ofstream& f, const std::string& part) {
   if (!f) throw InputError("cannot_write", part, "cannot create this file");
 }
 
-void json_string(std::string& out, const std::string& s) { out += nlohmann::json(s).dump(); }
-
 std::string row_error(const LightCurveRow& row, const std::string& what) {
   return "light-curve row " + std::to_string(row.index) + ": " + what;
 }
 
-// CSV line: the columns of visit_columns, comma-separated.
-struct CsvLine {
-  std::string& s;
+// The light-curve columns (visit_columns) as the cells of a table row, in either format.
+struct RowCells {
+  TableText::Row row;
   int epoch_decimals;
-  void epoch(const ColumnName&, const LightCurveRow* r) { s += format_iso8601_utc(r->epoch, epoch_decimals); }
-  void value(const ColumnName&, const std::optional<double>& v) {
-    s += ',';
-    append_cell(s, v);
-  }
-  void flags(const ColumnName&, const LightCurveRow* r) {
-    s += ',';
-    s += format_flags(r->flags);
-  }
-};
-
-// JSON object: the same columns, keyed by the precomputed column names.
-struct JsonObject {
-  std::string& s;
-  int epoch_decimals;
-  const std::vector<std::string>& columns;
-  std::size_t c = 0;
-  void key() {
-    s += c ? ",\"" : "{\"";
-    s += columns[c++];
-    s += "\":";
-  }
-  void epoch(const ColumnName&, const LightCurveRow* r) {
-    key();
-    json_string(s, format_iso8601_utc(r->epoch, epoch_decimals));
-  }
-  void value(const ColumnName&, const std::optional<double>& v) {
-    key();
-    append_json_number(s, v);
-  }
-  void flags(const ColumnName&, const LightCurveRow* r) {
-    key();
-    s += '[';
-    const auto& names = flag_names();
-    bool first = true;
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (r->flags & (1u << i)) {
-        s += first ? "\"" : ",\"";
-        s += names[i] + "\"";
-        first = false;
-      }
-    s += ']';
-  }
+  void epoch(const ColumnName&, const LightCurveRow* r) { row.text(format_iso8601_utc(r->epoch, epoch_decimals)); }
+  void value(const ColumnName&, const std::optional<double>& v) { row.number(v); }
+  void flags(const ColumnName&, const LightCurveRow* r) { row.flag_set(r->flags, flag_names()); }
 };
 }  // namespace
 
 LightCurveWriter::LightCurveWriter(LightCurveLayout layout, LightCurveWriterOptions options)
     : layout_(std::move(layout)), opt_(std::move(options)), dir_(opt_.out_dir.empty() ? "." : opt_.out_dir),
-      columns_(lightcurve_columns(layout_)) {
+      columns_(lightcurve_columns(layout_)),
+      csv_text_(TableFormat::csv, kFormat, columns_),
+      json_text_(TableFormat::json, kFormat, columns_, {{"bands", nlohmann::json(layout_.bands)}}) {
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec || !fs::is_directory(dir_)) throw InputError("cannot_write", dir_, "cannot create the output folder");
@@ -97,17 +58,12 @@ LightCurveWriter::LightCurveWriter(LightCurveLayout layout, LightCurveWriterOpti
   if (opt_.write_csv) {
     csv_part_ = part_name(csv_path());
     open_part(csv_, csv_part_);
-    std::string header;
-    for (std::size_t i = 0; i < columns_.size(); ++i) header += (i ? "," : "") + columns_[i];
-    csv_ << header << '\n';
+    csv_ << csv_text_.head();
   }
   if (opt_.write_json) {
     json_part_ = part_name(json_path());
     open_part(json_, json_part_);
-    std::string head = "{\"format\":\"" + std::string(kFormat) + "\",\n\"columns\":";
-    head += nlohmann::json(columns_).dump();
-    head += ",\n\"bands\":" + nlohmann::json(layout_.bands).dump() + ",\n\"rows\":[";
-    json_ << head;
+    json_ << json_text_.head();
   }
   plot_.bands = layout_.bands;
   plot_.mag.resize(layout_.bands.size());
@@ -168,24 +124,24 @@ void LightCurveWriter::abort() noexcept {
 std::string LightCurveWriter::csv_line(const LightCurveRow& r) const {
   std::string s;
   s.reserve(64 * columns_.size());
-  CsvLine v{s, opt_.epoch_decimals};
-  visit_columns(layout_, &r, v);
-  s += '\n';
+  RowCells cells{csv_text_.row(s, r.index), opt_.epoch_decimals};
+  visit_columns(layout_, &r, cells);
+  cells.row.end();
   return s;
 }
 
 std::string LightCurveWriter::json_object(const LightCurveRow& r) const {
   std::string s;
   s.reserve(80 * columns_.size());
-  JsonObject v{s, opt_.epoch_decimals, columns_};
-  visit_columns(layout_, &r, v);
-  s += '}';
+  RowCells cells{json_text_.row(s, r.index), opt_.epoch_decimals};
+  visit_columns(layout_, &r, cells);
+  cells.row.end();
   return s;
 }
 
 void LightCurveWriter::write_row(const LightCurveRow& r) {
   if (opt_.write_csv) csv_ << csv_line(r);
-  if (opt_.write_json) json_ << (r.index ? ",\n" : "\n") << json_object(r);
+  if (opt_.write_json) json_ << json_object(r);  // the separator included
   if ((opt_.write_csv && !csv_) || (opt_.write_json && !json_))
     throw ComputeError("io_error", "writing the light curve in " + dir_ + " failed (disk full?)");
   if (opt_.collect_plot_series) {
@@ -206,7 +162,7 @@ void LightCurveWriter::finish(const nlohmann::json& metadata) {
   if (opt_.expected_rows && next_ != *opt_.expected_rows)
     throw std::logic_error("LightCurveWriter: " + std::to_string(next_) + " rows written, " +
                            std::to_string(*opt_.expected_rows) + " expected");
-  if (opt_.write_json) json_ << "\n],\n\"metadata\":" << metadata.dump(2) << "}\n";
+  if (opt_.write_json) json_ << json_text_.tail(metadata);
   for (auto* f : {&csv_, &json_}) {
     if (!f->is_open()) continue;
     f->close();

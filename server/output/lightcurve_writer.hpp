@@ -22,6 +22,7 @@
 #include "renderer/photometry/band.hpp"
 #include "server/output/lightcurve_row.hpp"
 #include "server/output/plot_series.hpp"
+#include "server/output/table_writer.hpp"
 #include "server/pipeline/row_sink.hpp"
 
 namespace glint::server {
@@ -78,6 +79,7 @@ class LightCurveWriter final : public RowSink {
   LightCurveWriterOptions opt_;
   std::string dir_;
   std::vector<std::string> columns_;
+  TableText csv_text_, json_text_;
   std::ofstream csv_, json_;
   std::string csv_part_, json_part_;  // temporary names until finish()
   mutable std::mutex mu_;

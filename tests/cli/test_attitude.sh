@@ -7,7 +7,7 @@ dir="$src/tests/cli/attitude"
 tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
 
 "$glint" -q attitude "$dir/goes8_torque_free.json" --out "$tmp/a.csv"
-head -1 "$tmp/a.csv" | grep -q '^epoch_utc,t_s,q_w,q_x,q_y,q_z,omega_x_radps,omega_y_radps,omega_z_radps,h_gcrs_x,h_gcrs_y,h_gcrs_z,kinetic_energy_j,id_kgm2,omega_e_radps,alpha_deg,beta_deg,mode,p_phi_s,p_psi_s' \
+head -1 "$tmp/a.csv" | grep -q '^epoch_utc,t_s,q_w,q_x,q_y,q_z,omega_body_x_rad_s,omega_body_y_rad_s,omega_body_z_rad_s,h_gcrs_x_kgm2ps,h_gcrs_y_kgm2ps,h_gcrs_z_kgm2ps,kinetic_energy_j,id_kgm2,omega_e_radps,alpha_deg,beta_deg,mode,p_phi_s,p_psi_s' \
   || { echo "header does not follow the output contract"; exit 1; }
 rows=$(($(wc -l < "$tmp/a.csv") - 1))
 [ "$rows" -eq 61 ] || { echo "expected 61 rows (3600 s at 60 s), got $rows"; exit 1; }
@@ -16,7 +16,8 @@ awk -F, 'NR==2 { if ($14 < 3519.999 || $14 > 3520.001 || $19 < 422.39 || $19 > 4
                    $17 < 76.999 || $17 > 77.001 || $18 != "SAM+") { print "first row elements wrong: " $0; exit 1 } }' "$tmp/a.csv"
 
 "$glint" -q attitude "$dir/goes8_torque_free.json" --format json > "$tmp/a.json"
-grep -q '"attitude"' "$tmp/a.json" && grep -q '"p_psi_s"' "$tmp/a.json" || { echo "json output malformed"; exit 1; }
+head -1 "$tmp/a.json" | grep -q '^{"format":"glint-attitude/1",$' && grep -q '^{"epoch_utc":' "$tmp/a.json" && grep -q '"p_psi_s":' "$tmp/a.json" &&
+  grep -q '^"metadata":' "$tmp/a.json" || { echo "json output malformed"; exit 1; }
 
 sed 's/"phi0_deg": 0,/"phi0_deg": 0, "bogus": 1,/' "$dir/goes8_torque_free.json" > "$tmp/bad.json"
 set +e

@@ -77,13 +77,15 @@ check "GOES physical" physical 1 "$TMP/goes.csv"
 check "Envisat rows" test "$(($(wc -l < "$TMP/envisat.csv") - 1))" -eq 601
 check "Envisat physical" physical 0 "$TMP/envisat.csv"
 # an orbit of 100 min passes through the Earth's shadow: both ν = 0 and ν = 1 occur
-check "Envisat eclipse" bash -c "cut -d, -f20 '$TMP/envisat.csv' | grep -q '^0.000000$' && cut -d, -f20 '$TMP/envisat.csv' | grep -q '^1.000000$'"
+check "Envisat eclipse" bash -c "cut -d, -f20 '$TMP/envisat.csv' | grep -q '^0$' && cut -d, -f20 '$TMP/envisat.csv' | grep -q '^1$'"
+check "no value is an empty cell" bash -c "! grep -qi 'nan\|inf' '$TMP/envisat.csv' && cut -d, -f18 '$TMP/envisat.csv' | grep -q '^$'"
 "$GLINT" --quiet geometry --tle "1 27386U 02009A   13127.45641789  .00000089  00000-0  44087-4 0  3555" \
   "2 27386  98.4303 196.5510 0001204  87.6383 272.4946 14.37606880585289" --lat-deg 46.8772 --lon-deg 7.4652 --alt-m 951 \
   --duration-s 6000 --cadence-s 10 --format json > "$TMP/envisat.json"
-check "JSON shape" bash -c "head -c 200 '$TMP/envisat.json' | grep -q '{\"columns\":\[\"epoch_utc\"' && test \$(grep -c '^\[' '$TMP/envisat.json') -eq 601"
+check "JSON shape" bash -c "head -2 '$TMP/envisat.json' | grep -q '^{\"format\":\"glint-geometry/1\",\$' && head -2 '$TMP/envisat.json' | grep -q '^\"columns\":\[\"epoch_utc\"' && test \$(grep -c '^{\"epoch_utc\":' '$TMP/envisat.json') -eq 601 && grep -q '^\"metadata\":' '$TMP/envisat.json'"
 # explicit coordinates equal to the named site give the same numbers
-check "explicit = named site" bash -c "diff <(cut -d, -f1-22 '$TMP/envisat.csv' | tail -n +2) <(sed -n 's/^\[\(.*\)\],\?$/\1/p' '$TMP/envisat.json' | tr -d '\"' | sed 's/null/nan/g' | cut -d, -f1-22) > /dev/null"
+# JSON rows are objects keyed by column: drop the keys, null is the empty CSV cell, same number text.
+check "explicit = named site" bash -c "diff <(cut -d, -f1-22 '$TMP/envisat.csv' | tail -n +2) <(sed -n 's/^{\(.*\)},\?$/\1/p' '$TMP/envisat.json' | sed 's/\"[a-z_0-9]*\"://g' | tr -d '\"' | sed 's/null//g' | cut -d, -f1-22) > /dev/null"
 
 # UT1 − UTC from --eop turns the site about the pole: 0.5 s ≈ 7.29e-5·0.5 rad → r·cos(lat)·ω·0.5 ≈ 153 m at MRO
 printf '# mjd ut1-utc\n53479 0.5\n53481 0.5\n' > "$TMP/eop.txt"
