@@ -33,8 +33,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Workers a run gets: the caller plus at most the shared pool's threads (reported honestly).
 int worker_count(int requested) {
-  return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int available = Executor::shared().size() + 1;
+  return requested > 0 ? std::min(requested, available) : std::max(1, available - 1);
 }
 }  // namespace
 

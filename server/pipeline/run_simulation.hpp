@@ -14,7 +14,7 @@ namespace glint::server {
 
 struct RunOptions {
   std::string out_dir;             ///< run_simulation: the folder; run_curve: frames go here if the scenario asks (empty: none)
-  int threads = 0;                 ///< epoch workers (0 = all cores)
+  int threads = 0;                 ///< epoch workers (0 = all cores; at most the shared executor size + 1)
   Progress::Mode progress = Progress::Mode::automatic;  ///< run_simulation's terminal observer
   RunControl* control = nullptr;   ///< cancellation and progress observers (optional)
 };
