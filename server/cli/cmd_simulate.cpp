@@ -1,4 +1,5 @@
 // glint simulate: a scenario in, a calibrated light curve out (lightcurve.csv/json/png).
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 
@@ -26,7 +27,9 @@ Command add_simulate_command(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("scenario", a->scenario, "Scenario JSON file (docs/scenario.md)")->required()->check(CLI::ExistingFile);
   sub->add_option("--out,-o", a->out, "Output folder")->capture_default_str();
   sub->add_option("--threads", a->threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
-  auto* seed = sub->add_option("--seed", a->seed, "Override the scenario's render seed");
+  // The scenario's range for render.seed (the variant is re-parsed, so both must agree).
+  auto* seed = sub->add_option("--seed", a->seed, "Override the scenario's render seed")
+                   ->check(CLI::Range(std::uint64_t{0}, static_cast<std::uint64_t>(INT64_MAX)));
   auto run = [a, seed, &global]() {
     server::Scenario s = server::load_scenario_file(a->scenario);
     if (seed->count()) s = server::derive_scenario(s, {{"render", {{"seed", a->seed}}}});

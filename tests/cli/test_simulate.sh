@@ -32,6 +32,14 @@ ok '[ "$(ls "$tmp/out/frames" | wc -l)" -eq 3 ]' "frames of epochs 0, 2, 4"
 # Every row observable at 05:00 UTC from MRO (night, 50 deg up): magnitudes present.
 ok '[ -z "$(awk -F, "NR>1 && \$3==\"\"" "$tmp/out/lightcurve.csv")" ]' "magnitudes present"
 
+# --seed derives a variant: the echoed scenario says the seed that ran, and the seed changes the noise.
+"$glint" -q simulate "$tmp/s.json" --out "$tmp/seed9" --seed 9 > /dev/null 2>&1
+"$glint" -q simulate "$tmp/s.json" --out "$tmp/seed0" > /dev/null 2>&1
+ok 'python3 -c "import json,sys; m=json.load(open(sys.argv[1]))[\"metadata\"]; sys.exit(not (m[\"scenario\"][\"render\"][\"seed\"] == 9 and m[\"seed\"] == 9 and m[\"scenario\"][\"render\"][\"spp\"] == 4))" "$tmp/seed9/lightcurve.json"' "--seed 9 echoed in the scenario"
+ok '! cmp -s "$tmp/seed9/lightcurve.csv" "$tmp/seed0/lightcurve.csv"' "--seed changes the noise"
+"$glint" -q simulate "$tmp/s.json" --out "$tmp/seedbig" --seed 18446744073709551615 > "$tmp/err" 2>&1; rc=$?
+ok '[ $rc -eq 2 ] && grep -q -- "--seed" "$tmp/err"' "a seed beyond the scenario's range (2^63 - 1) is an input error on --seed (got $rc)"
+
 scenario -10 "" > "$tmp/bad.json"
 "$glint" -q simulate "$tmp/bad.json" --out "$tmp/bad" > "$tmp/err" 2>&1; rc=$?
 ok '[ $rc -eq 2 ]' "bad scenario exits 2 (got $rc)"
