@@ -83,6 +83,12 @@ RunReport run_curve(const Simulation& sim, RowSink& sink, const RunOptions& opti
   return report;
 }
 
+RunReport run_curve(const Simulation& sim, RowSink& sink, RunControl* control, const RunOptions& options) {
+  RunOptions opt = options;
+  opt.control = control;
+  return run_curve(sim, sink, opt);
+}
+
 RunReport run_simulation(const Scenario& scenario, const std::string& assets_dir, const RunOptions& options) {
   // Epochs run in parallel on the workers, each rendering single-threaded (see run_curve).
   Simulation sim(scenario, SimulationOptions{assets_dir, 1});

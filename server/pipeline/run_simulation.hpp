@@ -31,6 +31,9 @@ struct RunReport {
 /// Every epoch of `sim` into `sink`, then sink.finish(metadata of the run). A failure aborts
 /// the sink and rethrows; a cancellation (options.control) aborts it and throws RunCancelled.
 RunReport run_curve(const Simulation& sim, RowSink& sink, const RunOptions& options);
+/// The same with the control given apart (the form planned in the seams note): `control`
+/// replaces options.control.
+RunReport run_curve(const Simulation& sim, RowSink& sink, RunControl* control, const RunOptions& options);
 
 /// The scenario into options.out_dir; throws RunCancelled if options.control was cancelled
 /// (no final file is written then).

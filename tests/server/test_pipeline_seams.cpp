@@ -332,3 +332,18 @@ TEST_CASE("The executor bounds the threads of concurrent runs and never makes a 
   // an exception in a copy reaches the caller
   CHECK_THROWS_WITH(pool.run_workers(2, [] { throw std::runtime_error("boom"); }), "boom");
 }
+
+TEST_CASE("A run cancelled before it starts computes nothing and aborts its in-memory sink", "[pipeline][seams]") {
+  const Scenario s = parse_scenario(sphere_scenario(20));
+  Simulation sim(s, SimulationOptions{GLINT_ASSETS_DIR, 1});
+  SeriesSink sink(sim.layout(), sim.epoch_count());
+  RunControl control;
+  std::uint64_t reports = 0;
+  control.on_progress([&](std::uint64_t, std::uint64_t) { ++reports; });
+  control.cancel();
+  control.cancel();  // idempotent
+  CHECK_THROWS_AS(run_curve(sim, sink, &control, RunOptions{}), RunCancelled);
+  CHECK(reports == 0);
+  CHECK(sink.aborted());
+  CHECK_FALSE(sink.finished());
+}
