@@ -92,7 +92,8 @@ TEST_CASE("A cancelled run stops within one epoch per worker and reports itself 
   CHECK_THROWS_AS(compute_rows_ordered(100000, kWorkers, writer, compute, &control), RunCancelled);
   // A worker may have passed its check just before cancel(): at most one more epoch each.
   CHECK(started_after_cancel <= kWorkers);
-  CHECK(computed <= 20 + 2 * kWorkers);
+  // cancel() came at the first report of >= 20 rows (up to kWorkers - 1 late), plus in flight and after
+  CHECK(computed <= 20 + 3 * kWorkers);
   CHECK_THROWS_AS(writer.finish({}), std::logic_error);
   for (const auto& e : fs::directory_iterator(d)) FAIL("left behind: " << e.path());
   fs::remove_all(d);
