@@ -85,7 +85,7 @@ void run_attitude(const AttitudeCommandOptions& opt, const GlobalOptions& global
   std::ofstream file;
   if (!opt.output.out.empty()) {
     file.open(opt.output.out);
-    if (!file) throw InputError("invalid_value", "--out", "cannot write " + opt.output.out);
+    if (!file) throw InputError(ErrorCode::invalid_value, "--out", "cannot write " + opt.output.out);
   }
   std::ostream& out = opt.output.out.empty() ? std::cout : file;
   // The attitude table (server/output/table_writer.hpp), spelled as the light curve spells it.

@@ -29,7 +29,7 @@ inline constexpr std::uint32_t kUnobservableFlags = kFlagUmbra | kFlagBelowHoriz
 const std::vector<std::string>& flag_names();
 /// "umbra;below_horizon" (bit order, ';'-separated; empty string for 0).
 std::string format_flags(std::uint32_t flags);
-/// Inverse of format_flags; throws std::invalid_argument for an unknown name.
+/// Inverse of format_flags; throws InputError for an unknown name.
 std::uint32_t parse_flags(const std::string& text);
 
 /// Per band values of one epoch. Absent values are written as empty CSV cells / JSON null.
@@ -120,7 +120,7 @@ std::vector<std::string> lightcurve_columns(const LightCurveLayout& layout);
 
 /// The row contract every sink enforces: one sample per band and one value per extra column,
 /// known flag bits, no magnitude on an unobservable epoch, and a reason flag for every missing
-/// magnitude (an unobservable flag, or no_signal for that band). Throws std::logic_error (a bug in the pipeline, not bad input) naming the row.
+/// magnitude (an unobservable flag, or no_signal for that band). Throws InternalError (a bug in the pipeline, not bad input) naming the row.
 void check_row(const LightCurveLayout& layout, const LightCurveRow& row);
 
 }  // namespace glint::server

@@ -75,9 +75,9 @@ Simulation::Simulation(const Scenario& scenario, const SimulationOptions& option
 Simulation::Simulation(const Scenario& scenario, std::shared_ptr<const ObjectAssets> assets, const SimulationOptions& options)
     : scenario_(scenario), options_(options), assets_(std::move(assets)) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (!assets_) throw std::invalid_argument("Simulation: no object assets");
+  if (!assets_) throw InternalError("Simulation: no object assets");
   if (!assets_->fits(scenario_))
-    throw std::invalid_argument("Simulation: the object assets were built from other /object or /render sections");
+    throw InternalError("Simulation: the object assets were built from other /object or /render sections");
   build_curve(check_curve_references(scenario_, options_.assets_dir));
   setup_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
