@@ -1,6 +1,6 @@
 #include "server/output/table_writer.hpp"
 
-#include <stdexcept>
+#include "dynamics/core/error.hpp"
 
 #include "server/output/number_format.hpp"
 
@@ -32,7 +32,7 @@ TableText::Row TableText::row(std::string& out, std::uint64_t index) const {
 }
 
 void TableText::Row::start_cell() {
-  if (c_ >= t_.columns_.size()) throw std::logic_error("table row: more cells than the " + std::to_string(t_.columns_.size()) + " columns");
+  if (c_ >= t_.columns_.size()) throw InternalError("table row: more cells than the " + std::to_string(t_.columns_.size()) + " columns");
   if (t_.format_ == TableFormat::csv) {
     if (c_) s_ += ',';
   } else {
@@ -72,7 +72,7 @@ void TableText::Row::flag_set(std::uint32_t bits, const std::vector<std::string>
 
 void TableText::Row::end() {
   if (c_ != t_.columns_.size())
-    throw std::logic_error("table row: " + std::to_string(c_) + " cells for " + std::to_string(t_.columns_.size()) + " columns");
+    throw InternalError("table row: " + std::to_string(c_) + " cells for " + std::to_string(t_.columns_.size()) + " columns");
   s_ += t_.format_ == TableFormat::csv ? '\n' : '}';
 }
 
