@@ -92,7 +92,8 @@ TEST_CASE("A cancelled run stops within one epoch per worker and reports itself 
   CHECK_THROWS_AS(compute_rows_ordered(100000, kWorkers, writer, compute, &control), RunCancelled);
   // A worker may have passed its check just before cancel(): at most one more epoch each.
   CHECK(started_after_cancel <= kWorkers);
-  CHECK(computed <= 20 + 2 * kWorkers);
+  // cancel() came at the first report of >= 20 rows (up to kWorkers - 1 late), plus in flight and after
+  CHECK(computed <= 20 + 3 * kWorkers);
   CHECK_THROWS_AS(writer.finish({}), std::logic_error);
   for (const auto& e : fs::directory_iterator(d)) FAIL("left behind: " << e.path());
   fs::remove_all(d);
@@ -331,4 +332,19 @@ TEST_CASE("The executor bounds the threads of concurrent runs and never makes a 
   hog.join();
   // an exception in a copy reaches the caller
   CHECK_THROWS_WITH(pool.run_workers(2, [] { throw std::runtime_error("boom"); }), "boom");
+}
+
+TEST_CASE("A run cancelled before it starts computes nothing and aborts its in-memory sink", "[pipeline][seams]") {
+  const Scenario s = parse_scenario(sphere_scenario(20));
+  Simulation sim(s, SimulationOptions{GLINT_ASSETS_DIR, 1});
+  SeriesSink sink(sim.layout(), sim.epoch_count());
+  RunControl control;
+  std::uint64_t reports = 0;
+  control.on_progress([&](std::uint64_t, std::uint64_t) { ++reports; });
+  control.cancel();
+  control.cancel();  // idempotent
+  CHECK_THROWS_AS(run_curve(sim, sink, &control, RunOptions{}), RunCancelled);
+  CHECK(reports == 0);
+  CHECK(sink.aborted());
+  CHECK_FALSE(sink.finished());
 }
