@@ -10,6 +10,7 @@ APT_PACKAGES=(
   clang libclang-rt-14-dev    # libFuzzer targets (runtime libraries)
   libembree-dev libtbb-dev
   libopencv-dev libeigen3-dev libassimp-dev
+  libopenexr-dev libpng-dev   # images are written through these, not OpenCV imgcodecs
   libcpprest-dev libssl-dev
   catch2
   libosmesa6-dev

@@ -11,16 +11,24 @@ function(glint_add_test_binary name dir lib)
     return()
   endif()
   add_executable(${name} ${srcs} $<TARGET_OBJECTS:glint_catch_main>)
-  target_link_libraries(${name} PRIVATE ${lib} Catch2::Catch2)
+  # Tests call some dependencies directly (ERFA, Boost.Math, TBB) to check against them.
+  target_link_libraries(${name} PRIVATE ${lib} Catch2::Catch2 Boost::headers PkgConfig::ERFA TBB::tbb)
   target_compile_definitions(${name} PRIVATE GLINT_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     GLINT_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  add_test(NAME ${name} COMMAND ${name} --order lex WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  # One CTest entry per Catch2 test case (ctest -R 'name' runs one; -j spreads them).
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endfunction()
 
 glint_add_test_binary(test_dynamics dynamics glint_dynamics)
 glint_add_test_binary(test_renderer renderer glint_renderer)
 glint_add_test_binary(test_server server glint_server)
+# The plot test reads the PNG back with an independent decoder.
+find_package(OpenCV REQUIRED COMPONENTS imgcodecs)
+target_link_libraries(test_server PRIVATE opencv_imgcodecs)
+
+# Layering: dynamics/ includes nothing of renderer/ or server/, renderer/ nothing of server/.
+add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${CMAKE_SOURCE_DIR})
 
 # End-to-end tests of the CLI: shell scripts run against the built `glint`.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)

@@ -1,24 +1,30 @@
 #include "renderer/film/image_io.hpp"
 
-#include <opencv2/imgcodecs.hpp>
+// EXR through OpenEXR and PNG through libpng directly: OpenCV's imgcodecs would load ~120
+// shared libraries (GDAL, GDCM, poppler, HDF5 ...) at start-up of every glint command. The
+// settings below are the ones cv::imwrite used, so the files are the same.
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+#include <png.h>
+#include <zlib.h>
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
+#include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "dynamics/core/error.hpp"
 
 namespace glint::render {
 
 namespace {
-void enable_exr() {
-  // OpenCV reads this once, on first EXR use; EXR I/O is off by default for security.
-  static const bool done = [] { return setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 0) == 0; }();
-  (void)done;
-}
 
 double srgb_encode(double v) {
   v = std::clamp(v, 0.0, 1.0);
@@ -33,29 +39,87 @@ int find_band(const FrameImages& f, const std::string& name) {
 }  // namespace
 
 void write_exr(const std::string& path, int width, int height, const std::vector<float>& pixels) {
-  enable_exr();
-  cv::Mat m(height, width, CV_32FC1, const_cast<float*>(pixels.data()));
-  bool ok = false;
+  GLINT_CHECK(width > 0 && height > 0 && pixels.size() == static_cast<size_t>(width) * height,
+              "write_exr: " + std::to_string(pixels.size()) + " pixels for " + std::to_string(width) + "x" + std::to_string(height));
   try {
-    ok = cv::imwrite(path, m, {cv::IMWRITE_EXR_TYPE, cv::IMWRITE_EXR_TYPE_FLOAT});
-  } catch (const cv::Exception& e) {
+    Imf::Header header(width, height);  // ZIP compression, increasing Y: as cv::imwrite
+    header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
+    Imf::OutputFile file(path.c_str(), header);
+    Imf::FrameBuffer fb;
+    fb.insert("Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(pixels.data())), sizeof(float),
+                              sizeof(float) * static_cast<size_t>(width)));
+    file.setFrameBuffer(fb);
+    file.writePixels(height);
+  } catch (const std::exception& e) {
     throw ComputeError(ErrorCode::io_error, "cannot write " + path + ": " + e.what());
   }
-  if (!ok) throw ComputeError(ErrorCode::io_error, "cannot write " + path);
 }
 
 std::vector<float> read_exr(const std::string& path, int& width, int& height) {
-  enable_exr();
   if (!std::filesystem::exists(path)) throw InputError(ErrorCode::file_not_found, path, "image file does not exist");
-  cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (m.empty() || m.type() != CV_32FC1)
-    throw InputError(ErrorCode::invalid_file, path, "expected a single-channel float EXR");
-  width = m.cols;
-  height = m.rows;
-  std::vector<float> out(static_cast<size_t>(width) * height);
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imf::ChannelList& channels = file.header().channels();
+    auto first = channels.begin();
+    int count = 0;
+    for (auto c = channels.begin(); c != channels.end(); ++c) ++count;
+    if (count != 1 || first.channel().type != Imf::FLOAT)
+      throw InputError(ErrorCode::invalid_file, path, "expected a single-channel float EXR");
+    const Imath::Box2i dw = file.header().dataWindow();
+    width = dw.max.x - dw.min.x + 1;
+    height = dw.max.y - dw.min.y + 1;
+    std::vector<float> out(static_cast<size_t>(width) * height);
+    Imf::FrameBuffer fb;
+    // The slice base is shifted so that data-window pixel (min.x, min.y) lands on out[0].
+    char* base = reinterpret_cast<char*>(out.data()) -
+                 (static_cast<std::ptrdiff_t>(dw.min.x) + static_cast<std::ptrdiff_t>(dw.min.y) * width) *
+                     static_cast<std::ptrdiff_t>(sizeof(float));
+    fb.insert(first.name(), Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<size_t>(width)));
+    file.setFrameBuffer(fb);
+    file.readPixels(dw.min.y, dw.max.y);
+    return out;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(ErrorCode::invalid_file, path, std::string("expected a single-channel float EXR: ") + e.what());
+  }
+}
+
+void write_png(const std::string& path, int width, int height, int channels, const unsigned char* pixels) {
+  GLINT_CHECK(width > 0 && height > 0 && (channels == 1 || channels == 3), "write_png: bad image shape");
+  struct Closer {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::unique_ptr<std::FILE, Closer> fp(std::fopen(path.c_str(), "wb"));
+  if (!fp) throw ComputeError(ErrorCode::io_error, "cannot write " + path);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    throw ComputeError(ErrorCode::io_error, "cannot write " + path + ": out of memory");
+  }
+  std::vector<png_bytep> rows(static_cast<size_t>(height));
   for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) out[static_cast<size_t>(y) * width + x] = m.at<float>(y, x);
-  return out;
+    rows[static_cast<size_t>(y)] = const_cast<png_bytep>(pixels + static_cast<size_t>(y) * width * channels);
+  // libpng reports errors by longjmp; nothing with a destructor is created after this point.
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw ComputeError(ErrorCode::io_error, "cannot write " + path);
+  }
+  png_init_io(png, fp.get());
+  // cv::imwrite's defaults: Sub filter, fastest zlib level, run-length strategy.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_compression_level(png, Z_BEST_SPEED);
+  png_set_compression_strategy(png, Z_RLE);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  if (channels == 3) png_set_bgr(png);
+  png_write_image(png, rows.data());
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  if (std::fflush(fp.get()) != 0) throw ComputeError(ErrorCode::io_error, "cannot write " + path + " (disk full?)");
 }
 
 std::vector<unsigned char> tone_map(const FrameImages& f, const ImageOptions& o) {
@@ -130,15 +194,8 @@ std::vector<std::string> write_frame(const std::string& path, const FrameImages&
     return written;
   }
   if (ext == ".png") {
-    std::vector<unsigned char> px = tone_map(f, o);
-    cv::Mat m(f.height, f.width, CV_8UC3, px.data());
-    bool ok = false;
-    try {
-      ok = cv::imwrite(path, m);
-    } catch (const cv::Exception& e) {
-      throw ComputeError(ErrorCode::io_error, "cannot write " + path + ": " + e.what());
-    }
-    if (!ok) throw ComputeError(ErrorCode::io_error, "cannot write " + path);
+    const std::vector<unsigned char> px = tone_map(f, o);
+    write_png(path, f.width, f.height, 3, px.data());
     written.push_back(path);
     return written;
   }

@@ -1,5 +1,5 @@
 #pragma once
-// Image files of a render (OpenCV): float EXR per band (radiance per unit solar irradiance
+// Image files of a render (OpenEXR, libpng): float EXR per band (radiance per unit solar irradiance
 // [1/sr]), optional variance and sample-count EXRs, and a tone-mapped 8-bit PNG.
 //
 // | option       | default | meaning                                                        |
@@ -20,10 +20,15 @@ struct ImageOptions {
   bool variance = false;
 };
 
-/// Writes one single-channel float EXR (row-major, width × height). ComputeError if OpenCV fails.
+/// Writes one single-channel float EXR (channel "Y", ZIP, row-major width × height).
+/// ComputeError(io_error) if it cannot be written.
 void write_exr(const std::string& path, int width, int height, const std::vector<float>& pixels);
 /// Reads a single-channel float EXR. InputError if missing or not single-channel float.
 std::vector<float> read_exr(const std::string& path, int& width, int& height);
+
+/// Writes an 8-bit PNG of `channels` 1 (grey) or 3 (BGR order, OpenCV's) interleaved
+/// row-major pixels. ComputeError(io_error) if it cannot be written.
+void write_png(const std::string& path, int width, int height, int channels, const unsigned char* pixels);
 
 /// Writes the images of `frame` for an output path ending in .exr or .png and returns the
 /// files written. EXR: `path` itself for one band, else <stem>.<band>.exr per band. PNG: one

@@ -6,6 +6,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "dynamics/util/json_reader.hpp"
+#include "dynamics/util/json_text.hpp"
 #include "renderer/material/ashikhmin_shirley.hpp"
 #include "renderer/material/lambert.hpp"
 
@@ -59,14 +60,7 @@ Material Material::ashikhmin_shirley(std::string name, double rd, double rs, dou
 }
 
 Material MaterialLibrary::load_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(ErrorCode::file_not_found, path, "cannot open material file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(ErrorCode::invalid_json, path, std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = read_json_file(path, "cannot open material file");
   require_object(j, path + "#");
   JsonReader r(j, path + "#");
   Material m;

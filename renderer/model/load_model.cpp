@@ -12,6 +12,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "dynamics/util/json_reader.hpp"
+#include "dynamics/util/json_text.hpp"
 #include "renderer/model/facets.hpp"
 #include "renderer/model/mesh_check.hpp"
 #include "renderer/model/mesh_import.hpp"
@@ -27,15 +28,7 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr const char* kFormat = "glint.model/1";
 
-json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(ErrorCode::file_not_found, path, "model descriptor not found");
-  try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(ErrorCode::invalid_json, path, std::string("not valid JSON: ") + e.what());
-  }
-}
+json read_descriptor(const std::string& path) { return read_json_file(path, "model descriptor not found"); }
 
 Eigen::Vector3d vec3(JsonReader& r, const std::string& key) {
   auto v = r.get_numbers(key, 3);
@@ -261,7 +254,7 @@ int find_part(const Model& model, const std::string& name) {
 }
 
 Model load_model_file(const std::string& descriptor_path) {
-  const json doc = read_json_file(descriptor_path);
+  const json doc = read_descriptor(descriptor_path);
   JsonReader r(doc, "");
   const std::string dir = fs::path(descriptor_path).parent_path().string();
   Model model;
@@ -329,7 +322,7 @@ Model load_model(const std::string& models_dir, const std::string& name_or_prese
   if (name_or_preset.find('/') == std::string::npos && fs::is_regular_file(direct)) return load_model_file(direct.string());
   for (const auto& folder : model_folders(models_dir)) {
     const std::string path = (fs::path(models_dir) / folder / "model.json").string();
-    const json doc = read_json_file(path);
+    const json doc = read_descriptor(path);
     if (doc.is_object() && doc.contains("presets") && doc["presets"].is_object() && doc["presets"].contains(name_or_preset)) {
       Model m = load_model_file(path);
       apply_preset(m, name_or_preset);
@@ -345,7 +338,7 @@ std::vector<ModelSummary> list_models(const std::string& models_dir) {
   std::vector<ModelSummary> out;
   for (const auto& folder : model_folders(models_dir)) {
     const std::string path = (fs::path(models_dir) / folder / "model.json").string();
-    const json doc = read_json_file(path);
+    const json doc = read_descriptor(path);
     if (!doc.is_object()) throw InputError(ErrorCode::wrong_type, path, "descriptor must be a JSON object");
     ModelSummary s;
     s.name = s.model = folder;

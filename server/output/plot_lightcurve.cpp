@@ -1,6 +1,5 @@
 #include "server/output/plot_lightcurve.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -9,6 +8,7 @@
 #include <stdexcept>
 
 #include "dynamics/core/error.hpp"
+#include "renderer/film/image_io.hpp"
 #include "server/output/lightcurve_row.hpp"
 
 namespace glint::server {
@@ -236,13 +236,8 @@ PlotImage render_lightcurve_plot(const PlotSeries& s, const PlotOptions& opt) {
 
 void write_lightcurve_png(const PlotSeries& series, const std::string& path, const PlotOptions& options) {
   PlotImage p = render_lightcurve_plot(series, options);
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, p.image);
-  } catch (const cv::Exception& e) {
-    throw ComputeError(ErrorCode::io_error, "cannot write " + path + ": " + e.what());
-  }
-  if (!ok) throw ComputeError(ErrorCode::io_error, "cannot write " + path);
+  GLINT_CHECK(p.image.type() == CV_8UC3 && p.image.isContinuous(), "write_lightcurve_png: expected a continuous BGR image");
+  render::write_png(path, p.image.cols, p.image.rows, 3, p.image.data);
 }
 
 }  // namespace glint::server

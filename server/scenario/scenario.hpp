@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "dynamics/time/epoch.hpp"
+#include "dynamics/util/json_text.hpp"
 
 namespace glint::server {
 
@@ -75,7 +76,7 @@ struct RenderSpec {
 };
 
 struct ObservingSpec {
-  double min_elevation_deg = 10.0;      ///< [deg] below: flagged low_elevation
+  double min_elevation_deg = 10.0;      ///< [deg] below: flagged below_min_elevation
   double max_sun_elevation_deg = -12.0; ///< [deg] Sun above at the site: flagged daylight
   bool extinction = false;              ///< apply k_band × airmass
 };
@@ -104,8 +105,8 @@ struct Scenario {
 Scenario parse_scenario(const nlohmann::json& document);
 /// Reads a file (JSON syntax errors name line and column) and parses it.
 Scenario load_scenario_file(const std::string& path);
-/// Parses JSON text; syntax errors become InputError(ErrorCode::invalid_json).
-nlohmann::json parse_json_text(const std::string& text, const std::string& origin);
+/// Parses JSON text; syntax errors become InputError(ErrorCode::invalid_json) at origin:line:column.
+using glint::parse_json_text;
 
 /// Upper bound on epochs in one scenario (memory and time guard; surveys split larger work).
 inline constexpr std::size_t kMaxEpochs = 10'000'000;

@@ -6,6 +6,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "dynamics/util/json_reader.hpp"
+#include "dynamics/util/json_text.hpp"
 #include "server/scenario/scenario.hpp"
 
 namespace glint::server {
@@ -231,31 +232,8 @@ Scenario parse_scenario(const nlohmann::json& doc) {
   return s;
 }
 
-nlohmann::json parse_json_text(const std::string& text, const std::string& origin) {
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // Translate the byte offset into line:column for people.
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
-    }
-    std::string what = e.what();
-    auto pos = what.find("syntax error");
-    throw InputError(ErrorCode::invalid_json, origin + ":" + std::to_string(line) + ":" + std::to_string(col),
-                     "not valid JSON (" + (pos == std::string::npos ? what : what.substr(pos)) + ")");
-  } catch (const nlohmann::json::exception& e) {
-    // e.g. a number too large for a double (found by fuzzing: tests/fuzz/regressions/scenario/)
-    throw InputError(ErrorCode::invalid_json, origin, std::string("not valid JSON (") + e.what() + ")");
-  }
-}
-
 Scenario load_scenario_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(ErrorCode::file_not_found, path, "cannot open the scenario file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scenario(parse_json_text(ss.str(), path));
+  return parse_scenario(read_json_file(path, "cannot open the scenario file"));
 }
 
 }  // namespace glint::server

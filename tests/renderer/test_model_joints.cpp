@@ -156,7 +156,7 @@ TEST_CASE("Sun tracking respects joint limits and the table law interpolates", "
   CHECK_THROWS_AS(articulate(m, default_angles(m), 201, Eigen::Vector3d::UnitY()), glint::InputError);
 }
 
-TEST_CASE("--angles parsing names the flag and the joint", "[model]") {
+TEST_CASE("parsing of --angles names the flag and the joint", "[model]") {
   Model m = load_model(kModels, "goes");
   JointAngles q = parse_joint_angles(m, "theta_sa=45,theta_tt=-20", "--angles");
   CHECK(q[find_joint(m, "theta_sa")] == Approx(45 * kDeg));
