@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/attitude/tumbling_elements.hpp"
 #include "dynamics/core/error.hpp"
 #include "dynamics/environment/geopotential.hpp"
@@ -17,7 +18,7 @@
 namespace glint {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = kPi / 180.0;
 
 Eigen::Vector3d vec3(JsonReader& r, const std::string& key) {
   const auto v = r.get_numbers(key, 3);
@@ -182,7 +183,7 @@ InitialAttitude resolve_elements(const TumblingElementsInput& el, const RigidBod
   }
   double we;
   if (el.omega_e_radps) we = *el.omega_e_radps;
-  else if (el.p_e_s) we = 2 * M_PI / *el.p_e_s;
+  else if (el.p_e_s) we = 2 * kPi / *el.p_e_s;
   else {
     const TumblingPeriods unit = tumbling_periods(il, ii, is, id, 1.0, lam);
     we = el.p_psi_s ? unit.p_psi_s / *el.p_psi_s : unit.p_phi_s / *el.p_phi_s;

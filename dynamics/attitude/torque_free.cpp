@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/core/error.hpp"
 
 namespace glint {
@@ -26,7 +27,6 @@ Eigen::Matrix3d h_frame_from_inertial(const Eigen::Vector3d& h_N) {
 }
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Boost.Math promotes double to long double by default (x87, ~8x slower); double is accurate to a
 // few ulp here, far inside the 1e-8 rad budget the tests check.
 using Fast = boost::math::policies::policy<boost::math::policies::promote_double<false>>;

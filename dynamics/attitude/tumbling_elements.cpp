@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "dynamics/core/constants.hpp"
+
 namespace glint {
 
 TumbleMode classify_spin(const RigidBody& body, const Eigen::Vector3d& w) {
@@ -45,7 +47,7 @@ TumblingElements tumbling_elements(const RigidBody& body, const AttitudeState& s
     const Eigen::Vector3d h_O = sun_tracking_from_gcrs(t, sun_dir) * e.h_gcrs_kgm2ps.normalized();
     e.beta_rad = std::acos(std::max(-1.0, std::min(1.0, h_O.z())));
     e.alpha_rad = std::atan2(h_O.y(), h_O.x());
-    if (e.alpha_rad < 0) e.alpha_rad += 2 * M_PI;
+    if (e.alpha_rad < 0) e.alpha_rad += 2 * kPi;
   }
   const double inf = std::numeric_limits<double>::infinity();
   if (e.mode == TumbleMode::separatrix || sc.h_kgm2ps == 0) {
@@ -56,7 +58,7 @@ TumblingElements tumbling_elements(const RigidBody& body, const AttitudeState& s
         tumbling_periods(body.i_long(), body.i_intermediate(), body.i_short(), sc.i_d_kgm2, sc.omega_e_radps, lam);
     e.p_phi_s = p.p_phi_s;
     e.p_psi_s = p.p_psi_s;
-    if (e.mode == TumbleMode::uniform && !std::isfinite(e.p_phi_s)) e.p_phi_s = 2 * M_PI / w.norm();
+    if (e.mode == TumbleMode::uniform && !std::isfinite(e.p_phi_s)) e.p_phi_s = 2 * kPi / w.norm();
   }
   return e;
 }

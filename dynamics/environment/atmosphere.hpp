@@ -1,4 +1,6 @@
 #pragma once
+
+#include "dynamics/core/constants.hpp"
 // Exponential atmosphere: ρ(h) = ρ0 exp(−(h − h0)/H) piecewise by altitude band, with the
 // base altitudes, densities and scale heights of Vallado, "Fundamentals of Astrodynamics and
 // Applications", Table 8-4 (CIRA-72 based, mean solar activity). Altitude is geocentric
@@ -10,6 +12,5 @@ namespace glint {
 /// Density [kg/m³] at altitude h [m]; 0 for h < 0 is refused by returning the sea-level value.
 double exponential_atmosphere_density(double altitude_m);
 
-inline constexpr double kEarthEquatorialRadius_m = 6378137.0;
 
 }  // namespace glint

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/environment/spherical_harmonics.hpp"
 
 namespace glint {
@@ -14,7 +15,7 @@ class Geopotential {
   /// Loads up to `max_degree` (throws InputError if the file has less, or is malformed).
   static Geopotential load(const std::string& path, int max_degree);
   /// Only the central term: U = GM/r.
-  static Geopotential central(double gm = 3.986004418e14, double r_ref = 6378136.3);
+  static Geopotential central(double gm = kEarthGM_m3ps2, double r_ref = 6378136.3);
 
   double potential(const Eigen::Vector3d& r_itrs_m) const;              ///< U [J/kg], U > 0
   Eigen::Vector3d acceleration(const Eigen::Vector3d& r_itrs_m) const;  ///< ∇U [m/s²] ITRS

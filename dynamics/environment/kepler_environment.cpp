@@ -1,4 +1,5 @@
 #include "dynamics/environment/kepler_environment.hpp"
+#include "dynamics/core/constants.hpp"
 #include "dynamics/geometry/shadow.hpp"
 #include "dynamics/orbit/tle.hpp"
 
@@ -13,7 +14,6 @@
 namespace glint {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
 
 Eigen::Matrix3d c2i_at(const Epoch& t) {
   const auto tt = t.tt_jd();
@@ -48,7 +48,7 @@ KeplerElements kepler_from_tle(const std::string& l1, const std::string& l2, con
     throw InputError(e.code(), where.empty() ? e.where() : where + " (" + e.where() + ")", e.message());
   }
   KeplerElements el;
-  const double deg = M_PI / 180.0;
+  const double deg = kPi / 180.0;
   el.epoch = tle.epoch;
   el.i_rad = tle.inclination_deg * deg;
   el.raan_rad = tle.raan_deg * deg;
@@ -57,12 +57,12 @@ KeplerElements kepler_from_tle(const std::string& l1, const std::string& l2, con
   el.mean_anomaly_rad = tle.mean_anomaly_deg * deg;
   if (!(tle.mean_motion_rev_day > 0)) throw InputError(ErrorCode::invalid_tle, where, "mean motion must be positive");
   const double n = tle.mean_motion_rev_day * kTwoPi / 86400.0;
-  el.a_m = std::cbrt(kMuEarth_m3ps2 / (n * n));
+  el.a_m = std::cbrt(kEarthGM_m3ps2 / (n * n));
   return el;
 }
 
 KeplerEnvironment::KeplerEnvironment(KeplerElements el, const Epoch& start, double span_s)
-    : el_(el), n_radps_(std::sqrt(kMuEarth_m3ps2 / (el.a_m * el.a_m * el.a_m))), t0_(start) {
+    : el_(el), n_radps_(std::sqrt(kEarthGM_m3ps2 / (el.a_m * el.a_m * el.a_m))), t0_(start) {
   if (!(el.a_m > 0) || !(el.e >= 0 && el.e < 1)) throw InputError(ErrorCode::invalid_value, "", "Kepler elements need a > 0, 0 <= e < 1");
   pqw_to_gcrs_ = (Eigen::AngleAxisd(el.raan_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(el.i_rad, Eigen::Vector3d::UnitX()) *
                   Eigen::AngleAxisd(el.argp_rad, Eigen::Vector3d::UnitZ())).toRotationMatrix();
@@ -85,7 +85,7 @@ void KeplerEnvironment::state(const Epoch& t, Eigen::Vector3d& r, Eigen::Vector3
   const double c = std::cos(E), s = std::sin(E), b = std::sqrt(1 - el_.e * el_.e);
   const double rr = el_.a_m * (1 - el_.e * c);
   const Eigen::Vector3d r_pqw(el_.a_m * (c - el_.e), el_.a_m * b * s, 0);
-  const double f = std::sqrt(kMuEarth_m3ps2 * el_.a_m) / rr;
+  const double f = std::sqrt(kEarthGM_m3ps2 * el_.a_m) / rr;
   const Eigen::Vector3d v_pqw(-f * s, f * b * c, 0);
   r = pqw_to_gcrs_ * r_pqw;
   v = pqw_to_gcrs_ * v_pqw;

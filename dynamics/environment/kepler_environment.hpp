@@ -38,6 +38,4 @@ class KeplerEnvironment : public OrbitEnvironment {
   std::vector<Eigen::Vector3d> sun_;
 };
 
-inline constexpr double kMuEarth_m3ps2 = 3.986004418e14;
-
 }  // namespace glint

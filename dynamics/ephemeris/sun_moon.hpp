@@ -6,11 +6,11 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/time/epoch.hpp"
 
 namespace glint {
 
-inline constexpr double kAu_m = 149597870700.0;
 inline constexpr double kSpeedOfLight_mps = 299792458.0;
 
 /// Geometric geocentric Sun [m], GCRS axes.

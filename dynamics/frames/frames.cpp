@@ -1,4 +1,5 @@
 #include "dynamics/frames/frames.hpp"
+#include "dynamics/core/constants.hpp"
 #include "dynamics/util/node_cache.hpp"
 
 #include <erfa.h>
@@ -13,7 +14,6 @@
 
 namespace glint {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Matrix3d from_erfa(const double r[3][3]) {
   Eigen::Matrix3d m;

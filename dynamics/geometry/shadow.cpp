@@ -3,15 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dynamics/core/constants.hpp"
+
 namespace glint {
 
 double sunlit_fraction(const Eigen::Vector3d& r_sat, const Eigen::Vector3d& r_sun) {
-  constexpr double kPi = 3.14159265358979323846;
   const Eigen::Vector3d d_sun = r_sun - r_sat;  // satellite → Sun
   const double dist_sun = d_sun.norm(), dist_earth = r_sat.norm();
-  if (dist_earth <= kEarthShadowRadius_m) return 0.0;  // inside the Earth: no sunlight
+  if (dist_earth <= kEarthEquatorialRadius_m) return 0.0;  // inside the Earth: no sunlight
   const double a = std::asin(std::min(1.0, kSunRadius_m / dist_sun));   // Sun's apparent radius
-  const double b = std::asin(kEarthShadowRadius_m / dist_earth);        // Earth's apparent radius
+  const double b = std::asin(kEarthEquatorialRadius_m / dist_earth);        // Earth's apparent radius
   const double cos_c = std::clamp(-r_sat.dot(d_sun) / (dist_earth * dist_sun), -1.0, 1.0);
   const double c = std::acos(cos_c);  // separation of the two disks' centres
   if (c >= a + b) return 1.0;

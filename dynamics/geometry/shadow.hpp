@@ -6,10 +6,11 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "dynamics/core/constants.hpp"
+
 namespace glint {
 
 inline constexpr double kSunRadius_m = 6.96e8;         ///< M&G's value
-inline constexpr double kEarthShadowRadius_m = 6378137.0;  ///< WGS-84 equatorial radius
 
 /// Sunlit fraction at a satellite. r_sun_gcrs_m is the Sun's geocentric position (for the
 /// illumination at the satellite use the Sun as seen from there, i.e. light-time corrected).

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/core/error.hpp"
 #include "dynamics/frames/frames.hpp"
 
@@ -44,7 +45,7 @@ KeplerOrbit::KeplerOrbit(const Epoch& epoch, const StateGcrs& s, double mu) : ep
   n_ = std::sqrt(mu / (a_ * a_ * a_));
 }
 
-double KeplerOrbit::period_s() const { return 2.0 * 3.14159265358979323846 / n_; }
+double KeplerOrbit::period_s() const { return 2.0 * kPi / n_; }
 
 StateGcrs KeplerOrbit::state_gcrs(const Epoch& t) const {
   // Elliptic Kepler propagation with f and g functions in the eccentric-anomaly difference.

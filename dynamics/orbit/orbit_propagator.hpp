@@ -8,6 +8,7 @@
 
 #include <memory>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/orbit/sgp4.hpp"
 #include "dynamics/orbit/tle.hpp"
 #include "dynamics/time/epoch.hpp"
@@ -53,7 +54,7 @@ class Sgp4Orbit final : public OrbitPropagator {
 class KeplerOrbit final : public OrbitPropagator {
  public:
   /// Bound two-body orbit from a GCRS state at `epoch` (InputError if not elliptic or r = 0).
-  KeplerOrbit(const Epoch& epoch, const StateGcrs& state, double mu_m3s2 = 3.986004418e14);
+  KeplerOrbit(const Epoch& epoch, const StateGcrs& state, double mu_m3s2 = kEarthGM_m3ps2);
   StateGcrs state_gcrs(const Epoch& t) const override;
   Epoch epoch() const override { return epoch_; }
   double period_s() const;

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "dynamics/core/constants.hpp"
+
 namespace glint {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
 constexpr double kX2o3 = 2.0 / 3.0;
 
 struct Dscom {

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/core/error.hpp"
 
 namespace glint {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 struct LineCtx {
   const std::string& text;

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/core/error.hpp"
 #include "dynamics/frames/frames.hpp"
 #include "dynamics/util/json_reader.hpp"
@@ -15,7 +16,6 @@
 
 namespace glint {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
 std::string lower(std::string s) {

@@ -8,6 +8,7 @@
 //    singularity (docs/attitude.md records the decision).
 #include <memory>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/attitude/rigid_body.hpp"
 #include "dynamics/environment/geopotential.hpp"
 #include "dynamics/torques/torque_model.hpp"
@@ -19,7 +20,7 @@ Eigen::Vector3d gravity_gradient_torque(const Eigen::Matrix3d& G_B, const Eigen:
 
 class PointMassGravityGradient : public TorqueModel {
  public:
-  PointMassGravityGradient(const RigidBody& body, double mu_m3ps2 = 3.986004418e14) : I_(body.inertia()), mu_(mu_m3ps2) {}
+  PointMassGravityGradient(const RigidBody& body, double mu_m3ps2 = kEarthGM_m3ps2) : I_(body.inertia()), mu_(mu_m3ps2) {}
   Eigen::Vector3d torque_B(const TorqueInput& in) const override;
   std::string name() const override { return "gravity_gradient_point_mass"; }
 

@@ -22,6 +22,7 @@
 #include <memory>
 #include <vector>
 
+#include "dynamics/core/constants.hpp"
 #include "renderer/integrator/camera.hpp"
 #include "renderer/integrator/render_engine.hpp"
 #include "renderer/integrator/replicate_film.hpp"
@@ -30,7 +31,7 @@
 
 namespace glint::render {
 
-constexpr double kSunAngularRadiusRad = 0.2666 * 3.14159265358979323846 / 180.0;
+constexpr double kSunAngularRadiusRad = 0.2666 * kPi / 180.0;
 
 namespace path_tracer_detail {  // defined in path_tracer.cpp
 struct EpochContext;  // the posed scene and the epoch's lights

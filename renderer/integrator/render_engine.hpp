@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/core/constants.hpp"
 #include "renderer/film/frame_images.hpp"
 #include "renderer/material/material.hpp"
 #include "renderer/model/model.hpp"
@@ -22,7 +23,7 @@ namespace glint::render {
 struct EarthshineGeometry {
   Eigen::Vector3d earth_dir_body;     ///< unit, object → Earth centre, body frame
   double earth_distance_m = 0.0;      ///< [m] object → Earth centre
-  double earth_radius_m = 6378137.0;  ///< [m]
+  double earth_radius_m = kEarthEquatorialRadius_m;  ///< [m]
 };
 
 struct ViewGeometry {

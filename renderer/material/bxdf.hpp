@@ -5,6 +5,7 @@
 // pdf() is the density sample() uses. wo and wi point away from the surface.
 #include <optional>
 
+#include "dynamics/core/constants.hpp"
 #include "renderer/material/frame.hpp"
 #include "renderer/material/spectrum.hpp"
 
@@ -40,7 +41,7 @@ class BxDF {
   }
 };
 
-constexpr double kPi = 3.14159265358979323846;
+using glint::kPi;
 constexpr double kInvPi = 1.0 / kPi;
 
 /// Cosine-weighted hemisphere direction (Malley's method, concentric disk).

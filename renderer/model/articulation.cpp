@@ -4,13 +4,14 @@
 #include <cmath>
 #include <sstream>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/core/error.hpp"
 
 namespace glint::render {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = kPi / 180.0;
 
 std::string deg_text(double rad) {
   std::ostringstream os;
@@ -89,10 +90,10 @@ double sun_tracking_angle(const Model& model, int joint, const JointAngles& angl
   if (std::hypot(A, B) < 1e-12) return angles_rad[joint];  // Sun along the hinge: every angle is equally lit
   const double best = std::atan2(B, A);
   // The optimum inside the limits: best + 2 pi k if it fits, else the limit closest to it in angle.
-  double k = std::ceil((j.min_rad - best) / (2 * M_PI));
-  double cand = best + 2 * M_PI * k;
+  double k = std::ceil((j.min_rad - best) / (2 * kPi));
+  double cand = best + 2 * kPi * k;
   if (cand <= j.max_rad + 1e-12) return std::min(cand, j.max_rad);
-  auto gap = [&](double q) { return std::abs(std::remainder(q - best, 2 * M_PI)); };
+  auto gap = [&](double q) { return std::abs(std::remainder(q - best, 2 * kPi)); };
   return gap(j.min_rad) <= gap(j.max_rad) ? j.min_rad : j.max_rad;
 }
 

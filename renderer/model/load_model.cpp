@@ -10,6 +10,7 @@
 #include <fstream>
 #include <set>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/core/error.hpp"
 #include "dynamics/util/json_reader.hpp"
 #include "dynamics/util/json_text.hpp"
@@ -25,7 +26,7 @@ using nlohmann::json;
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = kPi / 180.0;
 constexpr const char* kFormat = "glint.model/1";
 
 json read_descriptor(const std::string& path) { return read_json_file(path, "model descriptor not found"); }

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/core/constants.hpp"
+
 namespace glint::render {
 
 struct Mesh {
@@ -36,7 +38,7 @@ struct Joint {
   Eigen::Vector3d axis_parent;      ///< unit hinge axis, parent part frame
   Eigen::Vector3d origin_parent_m;  ///< [m] a point on the hinge axis, parent part frame
   double default_rad = 0.0;         ///< [rad]
-  double min_rad = -M_PI, max_rad = M_PI;  ///< [rad] limits (inclusive)
+  double min_rad = -kPi, max_rad = kPi;  ///< [rad] limits (inclusive)
   /// Unit normal (child part frame) that a Sun-tracking law turns toward the Sun.
   Eigen::Vector3d sun_side_normal_child = Eigen::Vector3d::UnitZ();
   ArticulationLaw law = ArticulationLaw::fixed;

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/attitude/attitude_config.hpp"
 #include "dynamics/attitude/tumbling_elements.hpp"
 #include "dynamics/core/error.hpp"
@@ -110,7 +111,7 @@ void run_attitude(const AttitudeCommandOptions& opt, const GlobalOptions& global
     const AttitudeState& a = states[k];
     const EnvironmentSample e = env->at(t);
     const TumblingElements el = tumbling_elements(body, a, t, e.r_sun_gcrs_m - e.r_sat_gcrs_m);
-    const double deg = 180.0 / M_PI;
+    const double deg = 180.0 / kPi;
     const std::vector<std::string> vals = {
         format_iso8601_utc(t, 3), num(t_s), num(a.q_BN.w()), num(a.q_BN.x()), num(a.q_BN.y()), num(a.q_BN.z()),
         num(a.omega_B_radps.x()), num(a.omega_B_radps.y()), num(a.omega_B_radps.z()), num(el.h_gcrs_kgm2ps.x()),

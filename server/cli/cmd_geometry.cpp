@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/core/error.hpp"
 #include "dynamics/core/log.hpp"
 #include "dynamics/geometry/geometry.hpp"
@@ -25,7 +26,7 @@
 
 namespace glint::cli {
 namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
+constexpr double kDeg = 180.0 / kPi;
 
 struct GeometryArgs {
   std::vector<std::string> tle_lines;

@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "dynamics/core/constants.hpp"
 #include "renderer/model/articulation.hpp"
 #include "renderer/model/facets.hpp"
 #include "renderer/model/load_model.hpp"
@@ -22,7 +23,7 @@ namespace {
 
 using nlohmann::json;
 using namespace glint::render;
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = kPi / 180.0;
 
 struct ModelsOptions {
   std::string format = "text";

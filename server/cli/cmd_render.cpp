@@ -15,6 +15,7 @@
 #include <memory>
 #include <sstream>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/core/error.hpp"
 #include "renderer/film/image_io.hpp"
 #include "renderer/integrator/render_engine.hpp"
@@ -99,7 +100,7 @@ json summary(const std::string& engine, const std::string& model, const RenderSe
   json out;
   out["engine"] = engine;
   out["model"] = model;
-  out["phase_angle_deg"] = std::acos(std::clamp(sun.dot(obs), -1.0, 1.0)) * 180.0 / M_PI;
+  out["phase_angle_deg"] = std::acos(std::clamp(sun.dot(obs), -1.0, 1.0)) * 180.0 / kPi;
   out["sun_dir_body"] = {sun.x(), sun.y(), sun.z()};
   out["obs_dir_body"] = {obs.x(), obs.y(), obs.z()};
   json bands = json::object();
@@ -172,7 +173,7 @@ void run(const GlobalOptions& g, const RenderOptions& o) {
   if (s.earthshine) {
     if (o.earth_dir.empty() || !(o.earth_distance_m > 0.0))
       throw InputError(ErrorCode::missing_field, "--earthshine", "needs --earth-dir and --earth-distance-m");
-    view.earth = EarthshineGeometry{parse_vector(o.earth_dir, "--earth-dir"), o.earth_distance_m, 6378137.0};
+    view.earth = EarthshineGeometry{parse_vector(o.earth_dir, "--earth-dir"), o.earth_distance_m, kEarthEquatorialRadius_m};
     if (!(o.earth_distance_m > view.earth->earth_radius_m))
       throw InputError(ErrorCode::invalid_value, "--earth-distance-m", "must exceed the Earth radius (6378137 m)");
   }

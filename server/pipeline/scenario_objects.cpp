@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/core/error.hpp"
 #include "dynamics/orbit/tle.hpp"
 #include "renderer/model/load_model.hpp"
@@ -23,8 +24,8 @@ void apply_articulation(render::Model& model, const std::string& joint_name, con
   render::Joint& joint = model.joints[j];
   auto check = [&](double a, const std::string& ptr) {
     if (a < joint.min_rad - 1e-12 || a > joint.max_rad + 1e-12)
-      throw InputError(ErrorCode::out_of_range, ptr, "angle " + std::to_string(a * 180 / M_PI) + " deg is outside the joint's limits [" +
-                                               std::to_string(joint.min_rad * 180 / M_PI) + ", " + std::to_string(joint.max_rad * 180 / M_PI) + "] deg");
+      throw InputError(ErrorCode::out_of_range, ptr, "angle " + std::to_string(a * 180 / kPi) + " deg is outside the joint's limits [" +
+                                               std::to_string(joint.min_rad * 180 / kPi) + ", " + std::to_string(joint.max_rad * 180 / kPi) + "] deg");
   };
   switch (spec.law) {
     case ArticulationSpec::Law::fixed:
@@ -113,7 +114,7 @@ Site make_site(const ObserverSpec& observer, const std::string& assets_dir) {
 int choose_exposure_samples(const TimeSpec& time, double spin_rate_radps) {
   if (time.exposure_s <= 0.0) return 1;
   if (time.exposure_samples > 0) return time.exposure_samples;
-  const double step_rad = 2.0 * M_PI / 180.0;
+  const double step_rad = 2.0 * kPi / 180.0;
   double n = std::ceil(spin_rate_radps * time.exposure_s / step_rad);
   return static_cast<int>(std::min(256.0, std::max(4.0, n)));
 }

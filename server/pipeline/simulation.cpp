@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/attitude/attitude_config.hpp"
 #include "dynamics/attitude/attitude_source.hpp"
 #include "dynamics/attitude/quaternion.hpp"
@@ -28,7 +29,7 @@
 namespace glint::server {
 namespace {
 
-constexpr double kRad2Deg = 180.0 / M_PI;
+constexpr double kRad2Deg = 180.0 / kPi;
 // Render-sample index space per epoch: exposure sub-sample k of epoch i renders as i·K + k.
 constexpr std::uint64_t kSubsampleStride = 1024;
 

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/core/error.hpp"
 #include "dynamics/util/json_reader.hpp"
 #include "dynamics/util/json_text.hpp"
@@ -12,7 +13,7 @@
 namespace glint::server {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = kPi / 180.0;
 
 ArticulationSpec parse_articulation(JsonReader r) {
   ArticulationSpec a;

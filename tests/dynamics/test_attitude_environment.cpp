@@ -32,8 +32,8 @@ TEST_CASE("Kepler environment: Sun and itrs_from_gcrs match ERFA, orbit keeps it
     eraEpv00(tt.first, tt.second, pvh, pvb);
     const Eigen::Vector3d sun = -Eigen::Vector3d(pvh[0][0], pvh[0][1], pvh[0][2]) * kAstronomicalUnit_m;
     CHECK((s.r_sun_gcrs_m.normalized() - sun.normalized()).norm() < 1e-7);  // chord error of 1 h steps
-    const double energy = 0.5 * s.v_sat_gcrs_mps.squaredNorm() - kMuEarth_m3ps2 / s.r_sat_gcrs_m.norm();
-    CHECK(energy == Approx(-kMuEarth_m3ps2 / (2 * el.a_m)).epsilon(1e-12));
+    const double energy = 0.5 * s.v_sat_gcrs_mps.squaredNorm() - kEarthGM_m3ps2 / s.r_sat_gcrs_m.norm();
+    CHECK(energy == Approx(-kEarthGM_m3ps2 / (2 * el.a_m)).epsilon(1e-12));
     CHECK(s.sunlit_fraction >= 0.0);
     CHECK(s.sunlit_fraction <= 1.0);
   }

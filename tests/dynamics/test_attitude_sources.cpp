@@ -56,7 +56,7 @@ TEST_CASE("pointing laws: nadir and Sun boresight, orbit-rate body rate", "[atti
   auto env = std::make_shared<KeplerEnvironment>(el, t0, 7200);
   const PointingSource nadir(PointingSource::Law::nadir, env, {}, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());
   const PointingSource sun(PointingSource::Law::sun, env, {}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
-  const double n = std::sqrt(kMuEarth_m3ps2 / std::pow(7000e3, 3));
+  const double n = std::sqrt(kEarthGM_m3ps2 / std::pow(7000e3, 3));
   for (double t : {0.0, 1234.0}) {
     const EnvironmentSample e = env->at(t0 + t);
     const AttitudeState a = nadir.at(t0 + t);

@@ -31,7 +31,7 @@ TEST_CASE("sunlit fraction closed forms", "[shadow]") {
   CHECK(sunlit_fraction({0, 7000e3, 0}, sun) == 1.0);   // terminator side, far off the shadow axis
   // Sun centre exactly on the Earth's limb: half the (nearly straight-edged) disk is hidden.
   double r = 7000e3;
-  double b = std::asin(kEarthShadowRadius_m / r);
+  double b = std::asin(kEarthEquatorialRadius_m / r);
   Eigen::Vector3d sat(-r * std::cos(b), r * std::sin(b), 0);  // sat→Earth-centre makes angle b with sat→Sun (Sun at ∞)
   // rotate so that the angle between −sat and sun−sat is exactly b
   Eigen::Vector3d s = sat;
