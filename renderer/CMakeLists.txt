@@ -1,15 +1,6 @@
-# glint_renderer: models, materials, Embree scene, path tracer, film, photometry, raster engine.
+# glint_renderer: models, materials, Embree scene, path tracer, raster engine (OSMesa), film, photometry.
 glint_add_library(glint_renderer ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glint_renderer PUBLIC glint_dynamics embree TBB::tbb assimp::assimp
-  opencv_core opencv_imgproc opencv_imgcodecs)
-# The raster engine (renderer/raster/) needs OSMesa; without it the build has no "raster"
-# engine (make_render_engine says so) and everything else works.
-if(TARGET PkgConfig::OSMESA)
-  target_link_libraries(glint_renderer PRIVATE PkgConfig::OSMESA)
-  target_compile_definitions(glint_renderer PUBLIC GLINT_HAVE_RASTER=1)
-else()
-  get_target_property(glint_renderer_srcs glint_renderer SOURCES)
-  list(FILTER glint_renderer_srcs EXCLUDE REGEX ".*/renderer/raster/.*\\.cpp$")
-  set_property(TARGET glint_renderer PROPERTY SOURCES ${glint_renderer_srcs})
-  message(STATUS "OSMesa not found: building without the raster engine")
-endif()
+target_link_libraries(glint_renderer PUBLIC glint_dynamics embree
+  PRIVATE TBB::tbb assimp::assimp opencv_imgproc OpenEXR::OpenEXR PNG::PNG ZLIB::ZLIB PkgConfig::OSMESA)
+# Kept for code that asks; the raster engine is always built (OSMesa is a required package).
+target_compile_definitions(glint_renderer PUBLIC GLINT_HAVE_RASTER=1)

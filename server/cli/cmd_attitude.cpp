@@ -11,6 +11,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/attitude/attitude_config.hpp"
 #include "dynamics/attitude/tumbling_elements.hpp"
 #include "dynamics/core/error.hpp"
@@ -96,7 +97,7 @@ void run_attitude(const AttitudeCommandOptions& opt, const GlobalOptions& global
   const server::TableText table(opt.output.format == "json" ? server::TableFormat::json : server::TableFormat::csv,
                                 "glint-attitude/1", cols);
   out << table.head();
-  const double deg = 180.0 / M_PI;
+  const double deg = 180.0 / kPi;
   std::string line;
   for (size_t k = 0; k < times.size(); ++k) {
     const double t_s = times[k];
