@@ -10,7 +10,6 @@
 
 #include "dynamics/core/error.hpp"
 #include "renderer/integrator/camera.hpp"
-#include "renderer/integrator/neyman_allocation.hpp"
 #include "renderer/sampling/sampler.hpp"
 #include "renderer/sampling/sincos.hpp"
 
@@ -18,9 +17,8 @@ namespace glint::render {
 
 namespace {
 
-constexpr int kTile = 8;  // pixels per tile side: the unit of parallel work (small, so that the few
-                          // tiles holding the glints after adaptive allocation do not serialise)
-
+constexpr int kReplicates = 8;  // independent streams of projected-area sampling: σ from their scatter
+constexpr int kChunk = 64;      // samples per parallel task of an area pass
 inline double power_heuristic(double a, double b) {
   const double a2 = a * a, b2 = b * b;
   return a2 / (a2 + b2);
@@ -85,6 +83,16 @@ struct Interaction {
   Vec3 wo_l;                           // wo in the shading frame
   const BxDF* bxdf;
   bool lobe_sample;                    // the BxDF uses the lobe-choice sample
+};
+
+struct AreaPass {
+  std::vector<std::uint32_t> n;  // [part] samples per replicate stream
+  std::vector<double> sum;       // [part][replicate][band] Σ L
+  std::vector<double> sum2;      // [part][band] Σ L² over every replicate
+  std::uint64_t rays = 0;
+  bool keep_samples = false;     // for the images: where each sample landed and what it carried
+  std::vector<std::uint32_t> pixel;  // [sample]
+  std::vector<float> value;          // [sample][band] L
 };
 
 }  // namespace path_tracer_detail
@@ -170,6 +178,7 @@ PathTracer::PathTracer(const Model& model, const MaterialLibrary& library, const
     const bool lobe_sample = bxdf->uses_lobe_sample();
     materials_.push_back({std::move(bxdf), m.roughness, lobe_sample});
   }
+  triangles_ = part_triangles(model);
   for (const auto& part : scene_.parts()) {
     facet_frames_.emplace_back();
     for (const auto& tri : part.triangles)
@@ -244,11 +253,18 @@ Spectrum PathTracer::sample_ld_earth(const EpochContext& ctx, const Interaction&
 
 Spectrum PathTracer::li(const EpochContext& ctx, Vec3 org, Vec3 dir, const PixelSampler& ps,
                         std::uint64_t& rays) const {
+  Hit h;
+  ++rays;
+  if (!intersect(ctx.scene, org, dir, h)) return Spectrum();
+  return li_from_hit(ctx, org, dir, h, ps, rays);
+}
+
+Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, const Hit& first,
+                                 const PixelSampler& ps, std::uint64_t& rays) const {
+  Hit h = first;
   Spectrum L, beta(1.0f);
   double prev_pdf = 0.0;
-  Hit h;
-  bool have_hit = intersect(ctx.scene, org, dir, h);
-  ++rays;
+  bool have_hit = true;
   for (int depth = 0; have_hit; ++depth) {
     Interaction it;
     if (!interaction(ctx, h, org, dir, it)) break;
@@ -300,35 +316,78 @@ Spectrum PathTracer::li(const EpochContext& ctx, Vec3 org, Vec3 dir, const Pixel
   return L;
 }
 
-void PathTracer::render_pass(const EpochContext& ctx, const OrthoCamera& cam, std::uint64_t epoch_index, int pass,
-                             ReplicateFilm& film, std::vector<std::uint64_t>& tile_rays) const {
-  const int W = film.width(), H = film.height(), nb = film.bands();
-  const int ntx = (W + kTile - 1) / kTile;
-  film.clear();
-  tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(tile_rays.size()), 1),
-                    [&](const tbb::blocked_range<int>& r) {
-    for (int t = r.begin(); t != r.end(); ++t) {
-      const int tx = t % ntx, ty = t / ntx;
+void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& cam, const ProjectedArea& area,
+                                  std::uint64_t epoch_index, int pass, AreaPass& out) const {
+  const int nb = n_bands_, np = area.parts();
+  struct Task {
+    int part, rep;
+    std::uint32_t j0, j1;
+    std::uint64_t first_sample;  // global index of sample j0 (images)
+  };
+  std::vector<Task> tasks;
+  std::uint64_t n_total = 0;
+  for (int p = 0; p < np; ++p)
+    for (int r = 0; r < kReplicates; ++r) {
+      const std::uint32_t n = out.n[static_cast<size_t>(p)];
+      for (std::uint32_t j = 0; j < n; j += kChunk) tasks.push_back({p, r, j, std::min(n, j + kChunk), n_total + j});
+      n_total += n;
+    }
+  if (out.keep_samples) {
+    out.pixel.assign(n_total, 0);
+    out.value.assign(n_total * static_cast<std::uint64_t>(nb), 0.0f);
+  }
+  std::vector<double> task_sum(tasks.size() * static_cast<size_t>(nb) * 2, 0.0);  // [task][band][Σ, Σ²]
+  std::vector<std::uint64_t> task_rays(tasks.size(), 0);
+  const double tol = 1e-5 * std::max(1.0, cam.pixel_m * std::max(cam.width, cam.height));
+  const Vec3 dir = -cam.w;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, tasks.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
+    for (size_t ti = range.begin(); ti != range.end(); ++ti) {
+      const Task& t = tasks[ti];
+      const std::uint64_t stream = static_cast<std::uint64_t>(t.part) * kReplicates + static_cast<std::uint64_t>(t.rep);
+      const std::uint64_t key =
+          hash_combine(PixelSampler::pixel_key(settings_.seed, epoch_index, stream), static_cast<std::uint64_t>(pass));
+      double* acc = &task_sum[ti * static_cast<size_t>(nb) * 2];
       std::uint64_t rays = 0;
-      for (int y = ty * kTile; y < std::min(H, (ty + 1) * kTile); ++y)
-        for (int x = tx * kTile; x < std::min(W, (tx + 1) * kTile); ++x) {
-          const int pix = y * W + x;
-          const std::uint64_t key = PixelSampler::pixel_key(settings_.seed, epoch_index, static_cast<std::uint64_t>(pix));
-          const std::uint64_t rep_key[2] = {hash_combine(key, 2 * static_cast<std::uint64_t>(pass)),
-                                            hash_combine(key, 2 * static_cast<std::uint64_t>(pass) + 1)};
-          double* acc = film.pixel_sums(pix);
-          const auto n = static_cast<int>(film.samples(pix));
-          for (int si = 0; si < n; ++si) {
-            const int rep = si & 1;
-            const PixelSampler ps(rep_key[rep], static_cast<std::uint32_t>(si >> 1));
-            const Sample2 pos = ps.get2d(0);
-            const Spectrum L = li(ctx, cam.origin(x + pos.x, y + pos.y), -cam.w, ps, rays);
-            for (int b = 0; b < nb; ++b) acc[2 * b + rep] += L[b];
-          }
+      for (std::uint32_t j = t.j0; j < t.j1; ++j) {
+        const PixelSampler ps(key, j);
+        const Sample2 u = ps.get2d(0);
+        const ProjectedArea::Point pt = area.sample(t.part, u.x, u.y);
+        const double t_expect = cam.depth_m - pt.x_body.dot(cam.w);
+        const Vec3 org = pt.x_body + cam.w * t_expect;
+        Spectrum L;
+        Hit h;
+        ++rays;
+        // The sample counts only if its point is the first surface the observer sees there.
+        if (intersect(ctx.scene, org, dir, h) &&
+            ((h.part == static_cast<unsigned>(t.part) && h.prim == pt.prim) || std::abs(h.t - t_expect) <= tol))
+          L = li_from_hit(ctx, org, dir, h, ps, rays);
+        for (int b = 0; b < nb; ++b) {
+          acc[2 * b] += L[b];
+          acc[2 * b + 1] += static_cast<double>(L[b]) * L[b];
         }
-      tile_rays[static_cast<size_t>(t)] += rays;
+        if (out.keep_samples) {
+          const std::uint64_t k = t.first_sample + (j - t.j0);
+          const double xp = (pt.x_body.dot(cam.u) - cam.u0) / cam.pixel_m, yp = (cam.v0 - pt.x_body.dot(cam.v)) / cam.pixel_m;
+          const int ix = std::clamp(static_cast<int>(std::floor(xp)), 0, cam.width - 1);
+          const int iy = std::clamp(static_cast<int>(std::floor(yp)), 0, cam.height - 1);
+          out.pixel[k] = static_cast<std::uint32_t>(iy * cam.width + ix);
+          for (int b = 0; b < nb; ++b) out.value[k * static_cast<std::uint64_t>(nb) + static_cast<std::uint64_t>(b)] = L[b];
+        }
+      }
+      task_rays[ti] = rays;
     }
   });
+  out.sum.assign(static_cast<size_t>(np) * kReplicates * nb, 0.0);
+  out.sum2.assign(static_cast<size_t>(np) * nb, 0.0);
+  for (size_t ti = 0; ti < tasks.size(); ++ti) {  // fixed order: bit-identical for any thread count
+    const Task& t = tasks[ti];
+    for (int b = 0; b < nb; ++b) {
+      out.sum[(static_cast<size_t>(t.part) * kReplicates + static_cast<size_t>(t.rep)) * nb + b] +=
+          task_sum[(ti * nb + b) * 2];
+      out.sum2[static_cast<size_t>(t.part) * nb + b] += task_sum[(ti * nb + b) * 2 + 1];
+    }
+    out.rays += task_rays[ti];
+  }
 }
 
 RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, std::uint64_t epoch_index,
@@ -363,41 +422,146 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, std:
     ctx.earth = el;
   }
 
+  // The intensity is sampled over the object's projected area (projected_area.hpp), each part
+  // a stratum: I = Σ_p A_p · mean of L over part p's visible points. Every part is sampled by
+  // kReplicates independently scrambled Sobol' streams; each stream's estimate of I is i.i.d.,
+  // so their scatter gives an unbiased variance that keeps the QMC gain (a sample variance
+  // would treat stratified samples as independent). The budget is spp × pixels of the framed
+  // image, as for a pixel sampler, spread over the parts in proportion to their projected area.
+  //
+  // Adaptive mode renders two passes with independent scrambles: the pilot sizes the final
+  // pass and spreads it over the parts by Neyman allocation (∝ A_p σ_p, the per-sample σ of
+  // each part, with 10% kept proportional to area so no lit part is starved); only the final
+  // pass makes the estimate, which is therefore unbiased (its allocation does not depend on
+  // its own samples). If its σ still exceeds the target, the result says so
+  // (noise_target_missed) instead of looking converged.
+  const ProjectedArea area(triangles_, posed, obs_dir);
+  const int nb = n_bands_, np = area.parts();
+  const double a_total = area.total_m2();
   const int W = cam.width, H = cam.height;
-  ReplicateFilm film(W, H, n_bands_, static_cast<std::uint32_t>(settings_.spp));
-  const int ntiles = ((W + kTile - 1) / kTile) * ((H + kTile - 1) / kTile);
-  std::vector<std::uint64_t> tile_rays(static_cast<size_t>(ntiles), 0);
-  const double a_pix = cam.pixel_m * cam.pixel_m;
+  const double n_budget = static_cast<double>(settings_.spp) * W * H;
+  AreaPass pass_data;
+  pass_data.n.assign(static_cast<size_t>(np), 0);
+  if (a_total > 0.0)
+    for (int p = 0; p < np; ++p)
+      if (area.area_m2(p) > 0.0)
+        pass_data.n[static_cast<size_t>(p)] = static_cast<std::uint32_t>(
+            std::max(1.0, std::ceil(n_budget * area.area_m2(p) / a_total / kReplicates)));
 
-  // Adaptive mode renders two passes. The pilot takes `spp` samples in every pixel; the final
-  // pass spreads a budget sized to reach the target over the pixels (neyman_allocation). The
-  // passes have independent scrambles and only the final pass makes the estimate, which is
-  // therefore unbiased: neither its allocation nor the decision to stop depends on its own
-  // samples. (Stopping when a pass's own σ looks small prefers passes that missed rare
-  // glints; measured −1.4% on GOES 8.) The reported σ may then exceed the target when the
-  // pilot missed a glint altogether.
   RenderResult result;
+  result.bands.resize(static_cast<size_t>(nb));
+  std::uint64_t rays = 0, paths = 0;
+  auto estimate = [&](const AreaPass& ap) {
+    paths = 0;
+    for (int p = 0; p < np; ++p) paths += static_cast<std::uint64_t>(ap.n[static_cast<size_t>(p)]) * kReplicates;
+    for (int b = 0; b < nb; ++b) {
+      double rep_i[kReplicates] = {};
+      for (int r = 0; r < kReplicates; ++r)
+        for (int p = 0; p < np; ++p) {
+          const auto n = ap.n[static_cast<size_t>(p)];
+          if (n > 0) rep_i[r] += area.area_m2(p) * ap.sum[(static_cast<size_t>(p) * kReplicates + r) * nb + b] / n;
+        }
+      double mean = 0.0, var = 0.0;
+      for (double x : rep_i) mean += x;
+      mean /= kReplicates;
+      for (double x : rep_i) var += (x - mean) * (x - mean);
+      var /= static_cast<double>(kReplicates) * (kReplicates - 1);
+      result.bands[static_cast<size_t>(b)] = {mean, std::sqrt(var), paths};
+    }
+  };
   constexpr int kMaxPasses = 2;
+  const bool adaptive = settings_.target_rel_noise > 0.0;
   for (int pass = 0;; ++pass) {
-    render_pass(ctx, cam, epoch_index, pass, film, tile_rays);
-    result.bands = film.estimate(a_pix);
-    if (settings_.target_rel_noise <= 0.0 || pass + 1 >= kMaxPasses) break;
-    auto n_pix = neyman_allocation(film, result.bands, a_pix, settings_.target_rel_noise,
-                                   static_cast<std::uint32_t>(settings_.max_spp));
-    if (!n_pix) break;
-    film.set_samples(std::move(*n_pix));
+    pass_data.keep_samples = images && (!adaptive || pass + 1 >= kMaxPasses);
+    render_area_pass(ctx, cam, area, epoch_index, pass, pass_data);
+    rays += pass_data.rays;
+    pass_data.rays = 0;
+    estimate(pass_data);
+    if (!adaptive || pass + 1 >= kMaxPasses) break;
+    // Neyman allocation over the parts from the pilot's per-sample σ (worst band, relative).
+    std::vector<double> w(static_cast<size_t>(np), 0.0);
+    double wsum = 0.0, var_iid = 0.0, var_rep = 0.0;
+    for (int p = 0; p < np; ++p) {
+      const double n = static_cast<double>(pass_data.n[static_cast<size_t>(p)]) * kReplicates;
+      if (!(n > 0)) continue;
+      for (int b = 0; b < nb; ++b) {
+        const double ib = result.bands[static_cast<size_t>(b)].intensity_m2;
+        if (!(ib > 0.0)) continue;
+        double s1 = 0.0;
+        for (int r = 0; r < kReplicates; ++r) s1 += pass_data.sum[(static_cast<size_t>(p) * kReplicates + r) * nb + b];
+        const double m = s1 / n, v = std::max(0.0, pass_data.sum2[static_cast<size_t>(p) * nb + b] / n - m * m);
+        w[static_cast<size_t>(p)] = std::max(w[static_cast<size_t>(p)], area.area_m2(p) * std::sqrt(v) / ib);
+      }
+      wsum += w[static_cast<size_t>(p)];
+      var_iid += w[static_cast<size_t>(p)] * w[static_cast<size_t>(p)] / n;
+    }
+    for (int b = 0; b < nb; ++b) {
+      const auto& r = result.bands[static_cast<size_t>(b)];
+      if (r.intensity_m2 > 0.0) var_rep = std::max(var_rep, std::pow(r.sigma_m2 / r.intensity_m2, 2));
+    }
+    if (!(wsum > 0.0)) break;  // nothing lit at all: the pilot is the answer (σ = 0)
+    // N from σ_rel² = (Σw)²/N (Neyman, i.i.d.) times the pilot's measured QMC gain
+    // (replicate σ² / i.i.d. σ², floored at 0.1 against a lucky pilot), 30% margin.
+    const double gain = std::clamp(var_iid > 0.0 ? var_rep / var_iid : 1.0, 0.1, 1.0);
+    double n_final = 1.3 * gain * std::pow(wsum / settings_.target_rel_noise, 2);
+    n_final = std::min(n_final, static_cast<double>(settings_.max_spp) * W * H);
+    for (int p = 0; p < np; ++p) {
+      if (!(area.area_m2(p) > 0.0)) continue;
+      const double share = 0.9 * w[static_cast<size_t>(p)] / wsum + 0.1 * area.area_m2(p) / a_total;
+      pass_data.n[static_cast<size_t>(p)] =
+          static_cast<std::uint32_t>(std::max(2.0, std::ceil(n_final * share / kReplicates)));
+    }
   }
+  if (adaptive)
+    for (const auto& b : result.bands)
+      if (b.sigma_m2 > settings_.target_rel_noise * b.intensity_m2) result.noise_target_missed = true;
 
-  const std::uint64_t paths = film.total_samples();
-  const auto npix = static_cast<std::uint64_t>(film.pixels());
-  result.spp = static_cast<int>((paths + npix - 1) / npix);
+  result.spp = static_cast<int>((paths + static_cast<std::uint64_t>(W) * H - 1) / (static_cast<std::uint64_t>(W) * H));
   result.width = W;
   result.height = H;
   result.frame_area_m2 = cam.frame_area_m2();
-  for (auto r : tile_rays) result.rays += r;
-  if (images) film.export_images(cam.pixel_m, settings_.bands, *images);
+  result.rays = rays;
+  if (images) export_area_images(pass_data, area, cam, *images);
   result.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return result;
+}
+
+void PathTracer::export_area_images(const AreaPass& ap, const ProjectedArea& area, const OrthoCamera& cam,
+                                    FrameImages& out) const {
+  // Each sample splats its share of the estimate into the pixel its point projects to; a
+  // pixel's variance comes from the scatter of its kReplicates per-stream estimates.
+  const int nb = n_bands_, np = area.parts();
+  const auto npix = static_cast<size_t>(cam.width) * cam.height;
+  const double a_pix = cam.pixel_m * cam.pixel_m;
+  std::vector<double> t(static_cast<size_t>(kReplicates) * npix * nb, 0.0);  // [rep][pixel][band]
+  out.samples.assign(npix, 0);
+  std::uint64_t k = 0;
+  for (int p = 0; p < np; ++p) {
+    const auto n = ap.n[static_cast<size_t>(p)];
+    const double w = n > 0 ? area.area_m2(p) / n / a_pix : 0.0;  // one stream's estimate of the pixel mean
+    for (int r = 0; r < kReplicates; ++r)
+      for (std::uint32_t j = 0; j < n; ++j, ++k) {
+        const std::uint32_t pix = ap.pixel[k];
+        ++out.samples[pix];
+        for (int b = 0; b < nb; ++b)
+          t[(static_cast<size_t>(r) * npix + pix) * nb + b] += w * ap.value[k * static_cast<std::uint64_t>(nb) + b];
+      }
+  }
+  out.width = cam.width;
+  out.height = cam.height;
+  out.pixel_size_m = cam.pixel_m;
+  out.bands = settings_.bands;
+  out.radiance.assign(static_cast<size_t>(nb), std::vector<float>(npix));
+  out.variance.assign(static_cast<size_t>(nb), std::vector<float>(npix));
+  for (int b = 0; b < nb; ++b)
+    for (size_t pix = 0; pix < npix; ++pix) {
+      double m = 0.0, v = 0.0;
+      for (int r = 0; r < kReplicates; ++r) m += t[(static_cast<size_t>(r) * npix + pix) * nb + b];
+      m /= kReplicates;
+      for (int r = 0; r < kReplicates; ++r) v += std::pow(t[(static_cast<size_t>(r) * npix + pix) * nb + b] - m, 2);
+      out.radiance[static_cast<size_t>(b)][pix] = static_cast<float>(m);
+      out.variance[static_cast<size_t>(b)][pix] = static_cast<float>(v / (static_cast<double>(kReplicates) * (kReplicates - 1)));
+    }
 }
 
 std::unique_ptr<RenderEngine> make_path_tracer(const Model& model, const MaterialLibrary& materials,

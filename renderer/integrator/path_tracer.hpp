@@ -1,19 +1,21 @@
 #pragma once
-// Unidirectional path tracer (pbrt-style): orthographic camera rays, next-event estimation to
+// Unidirectional path tracer (pbrt-style): paths start on the object's projected area seen by
+// the observer (projected_area.hpp, each part a stratum), next-event estimation to
 // the Sun as a finite disk (angular radius 0.2666°) combined with BRDF sampling by multiple
 // importance sampling (power heuristic), optional Earthshine by next-event estimation only,
 // Russian roulette after the second bounce, max_depth surface interactions.
 //
-// Structure (pbrt-v4's): render() fits the camera and sets up the epoch's lights, then runs
-// tile passes (render_pass) over a ReplicateFilm; li() is the radiance of one camera path,
-// sample_ld_sun()/sample_ld_earth() the next-event estimates; adaptive mode sizes its final
-// pass with neyman_allocation(); the film estimates the totals and exports the images.
+// Structure (pbrt-v4's): render() fits the camera, sets up the epoch's lights and runs area
+// passes (render_area_pass, parallel chunks reduced in a fixed order); li()/li_from_hit() is
+// the radiance of one path, interaction() its shading point, sample_ld_sun()/sample_ld_earth()
+// the next-event estimates; adaptive mode sizes its final pass by Neyman allocation over the
+// parts; export_area_images() splats the samples into the frame images.
 //
 // | setting          | default | meaning                                                  |
 // |------------------|---------|----------------------------------------------------------|
-// | spp              | 4       | samples per pixel of the first pass (≥ 2)                |
-// | target_rel_noise | 0       | adaptive: stop when σ/I ≤ target in every band (0 = off) |
-// | max_spp          | 1024    | adaptive: per-pixel budget                               |
+// | spp              | 4       | first pass: spp × framed pixels paths on the object (≥ 2)|
+// | target_rel_noise | 0       | adaptive: final pass sized for σ/I ≤ target (0 = off)    |
+// | max_spp          | 1024    | adaptive: budget, max_spp × framed pixels paths          |
 // | max_depth        | 4       | surface interactions per path                            |
 // | resolution       | 128     | pixels on the longer image side                          |
 // | seed             | 0       | random seed                                              |
@@ -23,8 +25,8 @@
 #include <vector>
 
 #include "renderer/integrator/camera.hpp"
+#include "renderer/integrator/projected_area.hpp"
 #include "renderer/integrator/render_engine.hpp"
-#include "renderer/integrator/replicate_film.hpp"
 #include "renderer/sampling/sampler.hpp"
 #include "renderer/scene/scene.hpp"
 
@@ -36,6 +38,7 @@ namespace path_tracer_detail {  // defined in path_tracer.cpp
 struct EpochContext;  // the posed scene and the epoch's lights
 struct Interaction;   // a shaded surface point of a path
 struct Hit;           // an Embree hit: distance, part, triangle, barycentrics
+struct AreaPass;      // one pass of projected-area sampling: allocation and sums
 }  // namespace path_tracer_detail
 
 class PathTracer final : public RenderEngine {
@@ -50,9 +53,13 @@ class PathTracer final : public RenderEngine {
   using EpochContext = path_tracer_detail::EpochContext;
   using Interaction = path_tracer_detail::Interaction;
   using Hit = path_tracer_detail::Hit;
+  using AreaPass = path_tracer_detail::AreaPass;
 
   /// Radiance toward the observer along a camera ray, per band, per unit solar irradiance.
   Spectrum li(const EpochContext& ctx, Vec3 org, Vec3 dir, const PixelSampler& ps, std::uint64_t& rays) const;
+  /// The same from the ray's first hit `h`.
+  Spectrum li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, const Hit& first, const PixelSampler& ps,
+                       std::uint64_t& rays) const;
   /// The shading point of hit `h` on the ray org + t dir; false for a back face (absorbs).
   bool interaction(const EpochContext& ctx, const Hit& h, const Vec3& org, const Vec3& dir, Interaction& it) const;
   /// Next-event estimates (β × f × L cosθ / pdf) from the Sun's disk (MIS with BRDF sampling)
@@ -61,10 +68,15 @@ class PathTracer final : public RenderEngine {
                          std::uint64_t& rays) const;
   Spectrum sample_ld_earth(const EpochContext& ctx, const Interaction& it, const Spectrum& beta, const Sample2& u,
                            std::uint64_t& rays) const;
-  /// One pass over the image in tiles, in parallel: n = film.samples(pix) paths per pixel,
-  /// scrambled by (seed, epoch, pixel, pass). Adds the rays traced per tile to tile_rays.
-  void render_pass(const EpochContext& ctx, const OrthoCamera& cam, std::uint64_t epoch_index, int pass,
-                   ReplicateFilm& film, std::vector<std::uint64_t>& tile_rays) const;
+  /// One pass of projected-area sampling (projected_area.hpp): pass.n[part] samples per
+  /// replicate stream of each part, scrambled by (seed, epoch, part, replicate, pass), in
+  /// parallel chunks reduced in a fixed order.
+  void render_area_pass(const EpochContext& ctx, const OrthoCamera& cam, const ProjectedArea& area,
+                        std::uint64_t epoch_index, int pass, AreaPass& out) const;
+
+  /// Radiance, variance and sample-count images splatted from an area pass's samples.
+  void export_area_images(const AreaPass& pass, const ProjectedArea& area, const OrthoCamera& cam,
+                          FrameImages& out) const;
 
   struct MaterialInstance {
     std::unique_ptr<BxDF> bxdf;
@@ -76,6 +88,7 @@ class PathTracer final : public RenderEngine {
   std::vector<MaterialInstance> materials_;  // by Model::materials index
   // per part, per triangle: the wrinkle field's tangent frame of the flat facet (part frame)
   std::vector<std::vector<ShadingFrame>> facet_frames_;
+  std::vector<PartTriangles> triangles_;  // per part, for sampling the projected area
   int n_bands_;
 };
 

@@ -55,6 +55,7 @@ struct RenderResult {
   int width = 0, height = 0;         ///< image size [px]
   double frame_area_m2 = 0.0;        ///< [m²] area of the framed image in the object plane
   std::uint64_t rays = 0;            ///< rays traced (camera + shadow + bounce)
+  bool noise_target_missed = false;  ///< adaptive mode: σ > target × intensity in some band after the final pass
 };
 
 class RenderEngine {

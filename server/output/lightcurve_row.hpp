@@ -19,7 +19,9 @@ inline constexpr std::uint32_t kFlagBelowHorizon = 1u << 2;       ///< "below_ho
 inline constexpr std::uint32_t kFlagBelowMinElevation = 1u << 3;  ///< "below_min_elevation": 0 <= el < minimum -> none
 inline constexpr std::uint32_t kFlagDaylight = 1u << 4;  ///< "daylight": Sun above the site's limit -> no magnitude
 inline constexpr std::uint32_t kFlagNoSignal = 1u << 5;  ///< "no_signal": rendered intensity exactly 0 -> none
-inline constexpr std::uint32_t kAllFlags = (1u << 6) - 1;
+inline constexpr std::uint32_t kFlagNoiseTargetMissed = 1u << 6;  ///< "noise_target_missed": adaptive render's σ above
+                                                                   ///< its target (magnitude kept, σ honest)
+inline constexpr std::uint32_t kAllFlags = (1u << 7) - 1;
 /// Flags that make an epoch unobservable: its magnitude cells must be empty.
 inline constexpr std::uint32_t kUnobservableFlags =
     kFlagUmbra | kFlagBelowHorizon | kFlagBelowMinElevation | kFlagDaylight | kFlagNoSignal;

@@ -174,6 +174,7 @@ LightCurveRow Simulation::compute_row(std::size_t index) const {
       StageTimer timer{ns_render_};
       r = engine_->render(v->pose, view_geometry(*v), index * kSubsampleStride + k, nullptr);
     }
+    if (r.noise_target_missed) row.flags |= kFlagNoiseTargetMissed;
     // Scale to the centre's ranges so one magnitude formula applies to the average.
     const EpochGeometry& gk = v->geometry;
     double w = gk.sunlit_fraction * std::pow(g.range_m / gk.range_m, 2) * std::pow(g.sun_distance_m / gk.sun_distance_m, 2);

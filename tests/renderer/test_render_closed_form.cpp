@@ -104,8 +104,8 @@ double mirror_albedo(const AshikhminShirley& m, double theta, double n_exp) {
 TEST_CASE("near-mirror sphere: I = R²/4 within 1% for phase 20–120°", "[render]") {
   const auto lib = test_library();
   const Model sphere = make_sphere(2.0, 6, "mirror");
-  // The glint is a spot ~1% of the frame wide, so this needs many samples (≈4 M paths each).
-  const auto engine = make_path_tracer(sphere, lib, settings(64, 256, 1));
+  // The glint is a spot ~1% of the frame wide, so this needs many samples (≈8 M paths each).
+  const auto engine = make_path_tracer(sphere, lib, settings(128, 256, 1));
   const Pose pose = pose_at_joint_angles(sphere);
   const AshikhminShirley brdf(Spectrum(0.0f), Spectrum(1.0f), 1e4, 1e4);
   for (double alpha_deg : {20.0, 70.0, 120.0}) {

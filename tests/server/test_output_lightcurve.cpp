@@ -248,7 +248,7 @@ TEST_CASE("CSV and JSON carry the same values; unobservable epochs have empty ma
   CHECK(j["metadata"]["scenario"]["name"] == "test");
   CHECK(j["metadata"]["bands"]["V"]["sun_mag_1au"] == -26.76);
   CHECK(j["metadata"]["bands"]["g"]["system"] == "AB");
-  CHECK(j["metadata"]["flags_vocabulary"].size() == 6);
+  CHECK(j["metadata"]["flags_vocabulary"].size() == 7);
 
   for (std::uint64_t i = 0; i < kRows; ++i) {
     INFO("row " << i);

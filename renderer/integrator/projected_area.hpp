@@ -1,0 +1,53 @@
+#pragma once
+// Sampling the object's projected area instead of the image's pixels. The intensity is
+// I = ∫ L dA⊥ over the surface seen by the observer; a point drawn uniformly on the front-facing
+// triangles of a part (density 1/A⊥ in projected area), kept only if it is the first surface
+// along the observer's ray, estimates the part's share without spending samples on the empty
+// frame around a satellite or missing a boom thinner than a pixel. Front-facing only: back
+// faces absorb (one-sided surfaces), so they contribute nothing in either scheme.
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "renderer/scene/scene.hpp"
+
+namespace glint::render {
+
+/// The triangles of one part in its own frame, as an origin and two edges, built once, in
+/// Morton order of their centroids: consecutive triangles are neighbours, so a sample stream
+/// stratified along the cumulative area is stratified over the surface, as pixels are over
+/// the image.
+struct PartTriangles {
+  std::vector<unsigned> prim;               ///< the triangle's index in the part's mesh
+  std::vector<Eigen::Vector3f> p0, e1, e2;  ///< [m] part frame
+  std::vector<Eigen::Vector3f> normal;      ///< unit geometric normal, part frame
+  std::vector<float> area_m2;               ///< [m²]
+};
+
+std::vector<PartTriangles> part_triangles(const Model& model);
+
+/// One epoch: per part, the cumulative projected area of its front-facing triangles.
+class ProjectedArea {
+ public:
+  ProjectedArea(const std::vector<PartTriangles>& parts, const PosedScene& posed, const Eigen::Vector3d& obs_dir);
+
+  int parts() const { return static_cast<int>(cdf_.size()); }
+  double area_m2(int part) const { return cdf_[static_cast<size_t>(part)].empty() ? 0.0 : cdf_[static_cast<size_t>(part)].back(); }
+  double total_m2() const;
+
+  struct Point {
+    Eigen::Vector3d x_body;  ///< [m]
+    unsigned prim;           ///< triangle index in the part's mesh
+  };
+  /// A point uniform in the projected area of `part` (area_m2(part) > 0); u1 picks the
+  /// triangle by its projected area and, rescaled, the first barycentric coordinate, so a
+  /// stratified (u1, u2) stays stratified over the part's surface.
+  Point sample(int part, double u1, double u2) const;
+
+ private:
+  const std::vector<PartTriangles>* parts_;
+  const PosedScene* posed_;
+  std::vector<std::vector<double>> cdf_;  // [part][triangle]: inclusive prefix sums of projected area
+};
+
+}  // namespace glint::render
