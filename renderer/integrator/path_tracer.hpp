@@ -44,7 +44,7 @@ struct AreaPass;      // one pass of projected-area sampling: allocation and sum
 class PathTracer final : public RenderEngine {
  public:
   PathTracer(const Model& model, const MaterialLibrary& materials, const RenderSettings& settings);
-  RenderResult render(const Pose& pose, const ViewGeometry& view, std::uint64_t epoch_index,
+  RenderResult render(const Pose& pose, const ViewGeometry& view, SampleKey key,
                       FrameImages* images) const override;
   const RenderSettings& settings() const override { return settings_; }
   const SceneModel& scene() const { return scene_; }
@@ -72,7 +72,7 @@ class PathTracer final : public RenderEngine {
   /// replicate stream of each part, scrambled by (seed, epoch, part, replicate, pass), in
   /// parallel chunks reduced in a fixed order.
   void render_area_pass(const EpochContext& ctx, const OrthoCamera& cam, const ProjectedArea& area,
-                        std::uint64_t epoch_index, int pass, AreaPass& out) const;
+                        SampleKey sample_key, int pass, AreaPass& out) const;
 
   /// Radiance, variance and sample-count images splatted from an area pass's samples.
   void export_area_images(const AreaPass& pass, const ProjectedArea& area, const OrthoCamera& cam,
