@@ -1,13 +1,15 @@
 #pragma once
-// Unidirectional path tracer (pbrt-style): orthographic camera rays, next-event estimation to
+// Unidirectional path tracer (pbrt-style): paths start on the object's projected area seen by
+// the observer (projected_area.hpp, each part a stratum), next-event estimation to
 // the Sun as a finite disk (angular radius 0.2666°) combined with BRDF sampling by multiple
 // importance sampling (power heuristic), optional Earthshine by next-event estimation only,
 // Russian roulette after the second bounce, max_depth surface interactions.
 //
-// Structure (pbrt-v4's): render() fits the camera and sets up the epoch's lights, then runs
-// tile passes (render_pass) over a ReplicateFilm; li() is the radiance of one camera path,
-// sample_ld_sun()/sample_ld_earth() the next-event estimates; adaptive mode sizes its final
-// pass with neyman_allocation(); the film estimates the totals and exports the images.
+// Structure (pbrt-v4's): render() fits the camera, sets up the epoch's lights and runs area
+// passes (render_area_pass, parallel chunks reduced in a fixed order); li()/li_from_hit() is
+// the radiance of one path, interaction() its shading point, sample_ld_sun()/sample_ld_earth()
+// the next-event estimates; adaptive mode sizes its final pass by Neyman allocation over the
+// parts; export_area_images() splats the samples into the frame images.
 //
 // Settings, defaults and ranges: renderer/integrator/render_settings.hpp.
 #include <memory>
@@ -15,8 +17,8 @@
 
 #include "dynamics/core/constants.hpp"
 #include "renderer/integrator/camera.hpp"
+#include "renderer/integrator/projected_area.hpp"
 #include "renderer/integrator/render_engine.hpp"
-#include "renderer/integrator/replicate_film.hpp"
 #include "renderer/sampling/sampler.hpp"
 #include "renderer/scene/scene.hpp"
 
@@ -28,6 +30,7 @@ namespace path_tracer_detail {  // defined in path_tracer.cpp
 struct EpochContext;  // the posed scene and the epoch's lights
 struct Interaction;   // a shaded surface point of a path
 struct Hit;           // an Embree hit: distance, part, triangle, barycentrics
+struct AreaPass;      // one pass of projected-area sampling: allocation and sums
 }  // namespace path_tracer_detail
 
 class PathTracer final : public RenderEngine {
@@ -42,9 +45,13 @@ class PathTracer final : public RenderEngine {
   using EpochContext = path_tracer_detail::EpochContext;
   using Interaction = path_tracer_detail::Interaction;
   using Hit = path_tracer_detail::Hit;
+  using AreaPass = path_tracer_detail::AreaPass;
 
   /// Radiance toward the observer along a camera ray, per band, per unit solar irradiance.
   Spectrum li(const EpochContext& ctx, Vec3 org, Vec3 dir, const PixelSampler& ps, std::uint64_t& rays) const;
+  /// The same from the ray's first hit `h`.
+  Spectrum li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, const Hit& first, const PixelSampler& ps,
+                       std::uint64_t& rays) const;
   /// The shading point of hit `h` on the ray org + t dir; false for a back face (absorbs).
   bool interaction(const EpochContext& ctx, const Hit& h, const Vec3& org, const Vec3& dir, Interaction& it) const;
   /// Next-event estimates (β × f × L cosθ / pdf) from the Sun's disk (MIS with BRDF sampling)
@@ -53,10 +60,15 @@ class PathTracer final : public RenderEngine {
                          std::uint64_t& rays) const;
   Spectrum sample_ld_earth(const EpochContext& ctx, const Interaction& it, const Spectrum& beta, const Sample2& u,
                            std::uint64_t& rays) const;
-  /// One pass over the image in tiles, in parallel: n = film.samples(pix) paths per pixel,
-  /// scrambled by (seed, epoch, pixel, pass). Adds the rays traced per tile to tile_rays.
-  void render_pass(const EpochContext& ctx, const OrthoCamera& cam, SampleKey sample_key, int pass,
-                   ReplicateFilm& film, std::vector<std::uint64_t>& tile_rays) const;
+  /// One pass of projected-area sampling (projected_area.hpp): pass.n[part] samples per
+  /// replicate stream of each part, scrambled by (seed, epoch, part, replicate, pass), in
+  /// parallel chunks reduced in a fixed order.
+  void render_area_pass(const EpochContext& ctx, const OrthoCamera& cam, const ProjectedArea& area,
+                        SampleKey sample_key, int pass, AreaPass& out) const;
+
+  /// Radiance, variance and sample-count images splatted from an area pass's samples.
+  void export_area_images(const AreaPass& pass, const ProjectedArea& area, const OrthoCamera& cam,
+                          FrameImages& out) const;
 
   struct MaterialInstance {
     std::unique_ptr<BxDF> bxdf;
@@ -69,6 +81,7 @@ class PathTracer final : public RenderEngine {
   std::vector<MaterialInstance> materials_;  // by Model::materials index
   // per part, per triangle: the wrinkle field's tangent frame of the flat facet (part frame)
   std::vector<std::vector<ShadingFrame>> facet_frames_;
+  std::vector<PartTriangles> triangles_;  // per part, for sampling the projected area
   int n_bands_;
 };
 

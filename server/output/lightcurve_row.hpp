@@ -21,7 +21,10 @@ inline constexpr std::uint32_t kFlagDaylight = 1u << 4;  ///< "daylight": Sun ab
 /// "no_signal": in at least one band the rendered intensity is exactly 0 -> that band's
 /// magnitude is empty; bands with signal keep theirs (the per-band rule, visibility.hpp).
 inline constexpr std::uint32_t kFlagNoSignal = 1u << 5;
-inline constexpr std::uint32_t kAllFlags = (1u << 6) - 1;
+/// "noise_target_missed": an adaptive render ended with σ above its target in some band
+/// (magnitudes kept, their σ is the honest, larger one).
+inline constexpr std::uint32_t kFlagNoiseTargetMissed = 1u << 6;
+inline constexpr std::uint32_t kAllFlags = (1u << 7) - 1;
 /// Flags that make the whole epoch unobservable (from the geometry): every magnitude is empty.
 inline constexpr std::uint32_t kUnobservableFlags = kFlagUmbra | kFlagBelowHorizon | kFlagBelowMinElevation | kFlagDaylight;
 

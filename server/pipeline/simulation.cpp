@@ -181,6 +181,7 @@ LightCurveRow Simulation::compute_row(std::size_t index) const {
       r = assets_->engine->render(v->pose, view_geometry(*v), render::SampleKey{options_.curve_index, index * kSubsampleStride + k},
                                   nullptr);
     }
+    if (r.noise_target_missed) row.flags |= kFlagNoiseTargetMissed;
     // Scale to the centre's ranges so one magnitude formula applies to the average.
     const EpochGeometry& gk = v->geometry;
     double w = gk.sunlit_fraction * std::pow(g.range_m / gk.range_m, 2) * std::pow(g.sun_distance_m / gk.sun_distance_m, 2);
