@@ -211,19 +211,7 @@ void write_png_rgb(const std::string& path, int width, int height, const std::ve
     std::filesystem::create_directories(p.parent_path(), ec);
     if (ec) throw ComputeError(ErrorCode::io_error, "cannot create folder " + p.parent_path().string() + ": " + ec.message());
   }
-  cv::Mat bgr(height, width, CV_8UC3);
-  for (size_t i = 0; i < rgb.size(); i += 3) {
-    bgr.data[i] = rgb[i + 2];
-    bgr.data[i + 1] = rgb[i + 1];
-    bgr.data[i + 2] = rgb[i];
-  }
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, bgr);
-  } catch (const cv::Exception& e) {
-    throw ComputeError(ErrorCode::io_error, "cannot write " + path + ": " + e.what());
-  }
-  if (!ok) throw ComputeError(ErrorCode::io_error, "cannot write " + path);
+  write_png(path, width, height, 3, rgb.data());
 }
 
 }  // namespace glint::render

@@ -69,7 +69,7 @@ struct Calibration {
 
 Calibration calibrate(const RenderEngine& e, const Vec3& sun, const Vec3& obs, double ref, int seeds) {
   const Model plate = make_plate(2.0, "m");
-  const Pose pose = pose_at_joint_angles(plate);
+  const Pose pose = pose_model(plate);
   double s1 = 0, s2 = 0, rep2 = 0;
   for (int k = 0; k < seeds; ++k) {
     const RenderResult r = e.render(pose, {sun, obs, std::nullopt}, static_cast<std::uint64_t>(k), nullptr);
@@ -138,7 +138,7 @@ TEST_CASE("adaptive mode reaches its target or flags that it did not", "[varianc
   s.target_rel_noise = 0.01;
   const Vec3 sun = dir_deg(30, 10), obs = dir_deg(40, 190);
   const Model plate = make_plate(2.0, "m");
-  const Pose pose = pose_at_joint_angles(plate);
+  const Pose pose = pose_model(plate);
   const double ref = plate_reference(glossy(true), 2.0, sun, obs, 500);
   for (int max_spp : {4, 4096}) {
     s.max_spp = max_spp;
