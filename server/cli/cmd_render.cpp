@@ -216,7 +216,7 @@ void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
                "attitude " + sc.attitude.model};
     t.angles = f.angles;
     t.omega_body_radps = f.omega_body_radps;
-    draw_debug_view(o, sim.model(), sim.materials(), sc.render, f.pose, {f.sun_dir_body, f.obs_dir_body, std::nullopt},
+    draw_debug_view(o, sim.model(), sim.assets()->materials, sc.render, f.pose, {f.sun_dir_body, f.obs_dir_body, std::nullopt},
                     t, out);
   } else if (!o.out.out.empty()) {
     out["images"] = write_frame(o.out.out, images, image_options(o));

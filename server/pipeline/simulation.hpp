@@ -82,7 +82,6 @@ class Simulation {
     Eigen::Vector3d omega_body_radps = Eigen::Vector3d::Zero();
     double range_m = 0.0;
   };
-  const render::MaterialLibrary& materials() const { return *materials_; }
   Frame render_frame(std::size_t index, render::FrameImages* images) const;
   StageTimes stage_times() const;
 
