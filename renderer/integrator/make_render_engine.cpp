@@ -14,7 +14,7 @@ void check_name(const std::string& name) {
     if (n == name) return;
   std::string known;
   for (const auto& n : render_engine_names()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError("invalid_value", "render.engine", "unknown engine '" + name + "' (available: " + known + ")");
+  throw InputError(ErrorCode::invalid_value, "render.engine", "unknown engine '" + name + "' (available: " + known + ")");
 }
 
 }  // namespace
@@ -33,7 +33,7 @@ void validate_engine_settings(const std::string& engine, const RenderSettings& s
   validate_common_settings(settings);
   if (engine == "pathtrace") validate_path_trace_settings(settings);
   if (engine == "raster" && settings.earthshine)
-    throw InputError("invalid_value", "earthshine", "the raster engine has no Earthshine (direct sunlight only); "
+    throw InputError(ErrorCode::invalid_value, "earthshine", "the raster engine has no Earthshine (direct sunlight only); "
                                                     "use engine pathtrace");
 }
 

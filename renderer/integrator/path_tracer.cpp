@@ -305,7 +305,7 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
   const auto t_start = std::chrono::steady_clock::now();
   auto unit = [](const Vec3& v, const char* where) {
     const double n = v.norm();
-    if (!std::isfinite(n) || n < 1e-12) throw InputError("invalid_value", where, "expected a non-zero finite direction");
+    if (!std::isfinite(n) || n < 1e-12) throw InputError(ErrorCode::invalid_value, where, "expected a non-zero finite direction");
     return Vec3(v / n);
   };
   const Vec3 sun_dir = unit(view.sun_dir_body, "view.sun_dir_body");
@@ -318,10 +318,10 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
                    1.0 / (kPi * std::pow(std::sin(kSunAngularRadiusRad), 2)), std::nullopt,
                    2e-5 * std::max(1.0, cam.pixel_m * std::max(cam.width, cam.height)), settings_.max_depth};
   if (settings_.earthshine) {
-    if (!view.earth) throw InputError("missing_value", "view.earth", "earthshine is on but no Earth geometry was given");
+    if (!view.earth) throw InputError(ErrorCode::missing_field, "view.earth", "earthshine is on but no Earth geometry was given");
     const EarthshineGeometry& e = *view.earth;
     if (!(e.earth_radius_m > 0.0) || !(e.earth_distance_m > e.earth_radius_m))
-      throw InputError("invalid_value", "view.earth.earth_distance_m", "must exceed the Earth radius");
+      throw InputError(ErrorCode::invalid_value, "view.earth.earth_distance_m", "must exceed the Earth radius");
     const double ratio = e.earth_radius_m / e.earth_distance_m;
     const Vec3 ed = unit(e.earth_dir_body, "view.earth.earth_dir_body");
     EarthLight el;

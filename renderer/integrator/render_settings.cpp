@@ -26,28 +26,28 @@ std::string range_text(const SettingSpec<T>& s) {
 
 void check_int(const SettingSpec<int>& s, int value) {
   if (value < s.min || value > s.max)
-    throw InputError("invalid_value", s.key, "expected an integer in " + range_text(s) + ", got " + std::to_string(value));
+    throw InputError(ErrorCode::invalid_value, s.key, "expected an integer in " + range_text(s) + ", got " + std::to_string(value));
 }
 
 void check_real(const SettingSpec<double>& s, double value) {
   if (!std::isfinite(value) || value < s.min || value > s.max)
-    throw InputError("invalid_value", s.key, "expected a number in " + range_text(s) + ", got " + std::to_string(value));
+    throw InputError(ErrorCode::invalid_value, s.key, "expected a number in " + range_text(s) + ", got " + std::to_string(value));
 }
 
 }  // namespace
 
 void validate_common_settings(const CommonRenderSettings& s) {
-  if (s.bands.empty()) throw InputError("invalid_value", "bands", "expected at least one band");
+  if (s.bands.empty()) throw InputError(ErrorCode::invalid_value, "bands", "expected at least one band");
   if (s.bands.size() > static_cast<size_t>(kMaxBands))
-    throw InputError("invalid_value", "bands", "at most " + std::to_string(kMaxBands) + " bands");
+    throw InputError(ErrorCode::invalid_value, "bands", "at most " + std::to_string(kMaxBands) + " bands");
   std::set<std::string> seen;
   for (const auto& b : s.bands) {
     if (band_index(b) < 0) {
       std::string known;
       for (const auto& n : known_band_names()) known += (known.empty() ? "" : ", ") + n;
-      throw InputError("unknown_band", "bands", "unknown band '" + b + "' (known: " + known + ")");
+      throw InputError(ErrorCode::unknown_band, "bands", "unknown band '" + b + "' (known: " + known + ")");
     }
-    if (!seen.insert(b).second) throw InputError("invalid_value", "bands", "band '" + b + "' given twice");
+    if (!seen.insert(b).second) throw InputError(ErrorCode::invalid_value, "bands", "band '" + b + "' given twice");
   }
   check_int(setting::resolution, s.resolution);
   check_real(setting::earth_albedo, s.earth_albedo);
@@ -56,12 +56,12 @@ void validate_common_settings(const CommonRenderSettings& s) {
 void validate_path_trace_settings(const PathTraceSettings& s) {
   check_int(setting::spp, s.spp);
   if (s.spp % 2 != 0)
-    throw InputError("invalid_value", "spp", "expected an even integer ≥ 2 (samples alternate between two "
+    throw InputError(ErrorCode::invalid_value, "spp", "expected an even integer ≥ 2 (samples alternate between two "
                                              "independent sequences for the 1σ estimate), got " + std::to_string(s.spp));
   check_real(setting::target_noise, s.target_rel_noise);
   check_int(setting::max_spp, s.max_spp);
   if (s.target_rel_noise > 0.0 && s.max_spp < s.spp)
-    throw InputError("invalid_value", "max_spp", "expected ≥ spp (" + std::to_string(s.spp) + "), got " +
+    throw InputError(ErrorCode::invalid_value, "max_spp", "expected ≥ spp (" + std::to_string(s.spp) + "), got " +
                                                      std::to_string(s.max_spp));
   check_int(setting::max_depth, s.max_depth);
 }

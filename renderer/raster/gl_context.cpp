@@ -18,20 +18,20 @@ std::unique_ptr<ThreadContext> create_context() {
                          OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
   OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!ctx)
-    throw ComputeError("opengl", "could not create an OpenGL 4.5 core context with OSMesa (Mesa llvmpipe; "
+    throw ComputeError(ErrorCode::opengl, "could not create an OpenGL 4.5 core context with OSMesa (Mesa llvmpipe; "
                                  "package libosmesa6): the raster engine needs it");
   auto tc = std::make_unique<ThreadContext>();
   tc->osmesa = ctx;
   tc->dummy.assign(4, 0);
   if (!OSMesaMakeCurrent(ctx, tc->dummy.data(), GL_UNSIGNED_BYTE, 1, 1))
-    throw ComputeError("opengl", "OSMesaMakeCurrent failed for the raster engine's context");
+    throw ComputeError(ErrorCode::opengl, "OSMesaMakeCurrent failed for the raster engine's context");
   const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
   const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   tc->version = version ? version : "";
   tc->renderer = renderer ? renderer : "";
   int major = 0, minor = 0;
   if (std::sscanf(tc->version.c_str(), "%d.%d", &major, &minor) != 2 || major * 10 + minor < 45)
-    throw ComputeError("opengl", "the raster engine needs OpenGL 4.5 core; OSMesa gives '" + tc->version + "' (" +
+    throw ComputeError(ErrorCode::opengl, "the raster engine needs OpenGL 4.5 core; OSMesa gives '" + tc->version + "' (" +
                                      tc->renderer + ")");
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &tc->max_renderbuffer_size);
   return tc;
@@ -59,7 +59,7 @@ ThreadContext& this_thread_context() {
   // Another library on this thread may have made its own context current: re-assert ours.
   if (OSMesaGetCurrentContext() != static_cast<OSMesaContext>(tc->osmesa) &&
       !OSMesaMakeCurrent(static_cast<OSMesaContext>(tc->osmesa), tc->dummy.data(), GL_UNSIGNED_BYTE, 1, 1))
-    throw ComputeError("opengl", "OSMesaMakeCurrent failed for the raster engine's context");
+    throw ComputeError(ErrorCode::opengl, "OSMesaMakeCurrent failed for the raster engine's context");
   return *tc;
 }
 
@@ -68,7 +68,7 @@ void check_gl(const char* where) {
   if (e != GL_NO_ERROR) {
     char code[16];
     std::snprintf(code, sizeof code, "0x%04x", e);
-    throw ComputeError("opengl", std::string(where) + ": OpenGL error " + code);
+    throw ComputeError(ErrorCode::opengl, std::string(where) + ": OpenGL error " + code);
   }
 }
 
@@ -83,7 +83,7 @@ unsigned compile(GLenum kind, const char* src, const std::string& name) {
     char log[2048] = {0};
     glGetShaderInfoLog(s, sizeof log - 1, nullptr, log);
     glDeleteShader(s);
-    throw ComputeError("opengl", "shader '" + name + "' does not compile: " + log);
+    throw ComputeError(ErrorCode::opengl, "shader '" + name + "' does not compile: " + log);
   }
   return s;
 }
@@ -104,7 +104,7 @@ unsigned build_program(const char* vertex_src, const char* fragment_src, const s
     char log[2048] = {0};
     glGetProgramInfoLog(p, sizeof log - 1, nullptr, log);
     glDeleteProgram(p);
-    throw ComputeError("opengl", "program '" + name + "' does not link: " + log);
+    throw ComputeError(ErrorCode::opengl, "program '" + name + "' does not link: " + log);
   }
   return p;
 }

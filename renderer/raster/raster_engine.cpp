@@ -22,7 +22,7 @@ std::atomic<std::uint64_t> g_next_engine_id{1};
 
 Vec3 unit_dir(const Vec3& v, const char* where) {
   const double n = v.norm();
-  if (!std::isfinite(n) || n < 1e-12) throw InputError("invalid_value", where, "expected a non-zero finite direction");
+  if (!std::isfinite(n) || n < 1e-12) throw InputError(ErrorCode::invalid_value, where, "expected a non-zero finite direction");
   return v / n;
 }
 
@@ -57,7 +57,7 @@ RasterEngine::RasterEngine(const Model& model, const MaterialLibrary& library, c
     : impl_(std::make_unique<Impl>()), settings_(settings) {
   validate_common_settings(settings_);
   if (settings_.earthshine)
-    throw InputError("invalid_value", "earthshine", "the raster engine has no Earthshine (direct sunlight only); "
+    throw InputError(ErrorCode::invalid_value, "earthshine", "the raster engine has no Earthshine (direct sunlight only); "
                                                     "use engine pathtrace");
   Impl& m = *impl_;
   m.model = model;
@@ -75,19 +75,19 @@ RasterEngine::RasterEngine(const Model& model, const MaterialLibrary& library, c
       const auto& ix = part.mesh.triangles[t];
       for (std::uint32_t i : ix)
         if (i >= part.mesh.positions.size())
-          throw InputError("invalid_model", "model '" + model.name + "' part '" + part.name + "'",
+          throw InputError(ErrorCode::invalid_model, "model '" + model.name + "' part '" + part.name + "'",
                            "triangle " + std::to_string(t) + " refers to a missing vertex");
       const Eigen::Vector3f& a = part.mesh.positions[ix[0]];
       const Eigen::Vector3f n = (part.mesh.positions[ix[1]] - a).cross(part.mesh.positions[ix[2]] - a);
       if (!(n.norm() > 0.0f))
-        throw InputError("degenerate_triangle", "model '" + model.name + "' part '" + part.name + "'",
+        throw InputError(ErrorCode::invalid_model, "model '" + model.name + "' part '" + part.name + "'",
                          "triangle " + std::to_string(t) + " has zero area");
       const Eigen::Vector3f nn = n.normalized();
       m.tri_normal.back().push_back(nn);
       m.facet_frames.back().push_back(ShadingFrame::from_normal_tangent(nn.cast<double>(), Vec3::UnitX()));
       if (part.mesh.material_of_triangle.size() != part.mesh.triangles.size() ||
           part.mesh.material_of_triangle[t] >= model.materials.size())
-        throw InputError("invalid_model", "model '" + model.name + "' part '" + part.name + "'",
+        throw InputError(ErrorCode::invalid_model, "model '" + model.name + "' part '" + part.name + "'",
                          "triangle " + std::to_string(t) + " has no material in range");
     }
   }
@@ -101,7 +101,7 @@ int RasterEngine::shadow_map_size(int resolution) { return std::clamp(4 * resolu
 RasterEngine::Impl::Frame RasterEngine::Impl::shade(const Pose& pose, const Vec3& sun, const Vec3& obs,
                                                      int resolution, bool square) const {
   if (pose.body_from_part.size() != model.parts.size())
-    throw InputError("invalid_value", "pose", "expected " + std::to_string(model.parts.size()) + " part placements");
+    throw InputError(ErrorCode::invalid_value, "pose", "expected " + std::to_string(model.parts.size()) + " part placements");
   Frame f;
   f.cam = OrthoCamera::fit(model, pose, obs, sun, resolution);
   if (square) {

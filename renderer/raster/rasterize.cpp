@@ -130,7 +130,7 @@ struct Target {
     }
     gl::check_gl("creating the framebuffer");
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw ComputeError("opengl", "the raster framebuffer (" + std::to_string(w) + "×" + std::to_string(h) +
+      throw ComputeError(ErrorCode::opengl, "the raster framebuffer (" + std::to_string(w) + "×" + std::to_string(h) +
                                        ") is incomplete");
   }
   ~Target() {
@@ -145,7 +145,7 @@ struct Target {
 
 void check_size(const gl::ThreadContext& tc, const OrthoCamera& cam) {
   if (cam.width < 1 || cam.height < 1 || cam.width > tc.max_renderbuffer_size || cam.height > tc.max_renderbuffer_size)
-    throw ComputeError("opengl", "raster frame " + std::to_string(cam.width) + "×" + std::to_string(cam.height) +
+    throw ComputeError(ErrorCode::opengl, "raster frame " + std::to_string(cam.width) + "×" + std::to_string(cam.height) +
                                      " exceeds the OpenGL limit of " + std::to_string(tc.max_renderbuffer_size) + " px");
 }
 

@@ -22,7 +22,7 @@ DebugView parse_debug_view(const std::string& name, const std::string& where) {
     if (n[i] == name) return static_cast<DebugView>(i);
   std::string known;
   for (const auto& k : n) known += (known.empty() ? "" : ", ") + k;
-  throw InputError("invalid_value", where, "unknown view '" + name + "' (known: " + known + ")");
+  throw InputError(ErrorCode::invalid_value, where, "unknown view '" + name + "' (known: " + known + ")");
 }
 
 namespace raster {

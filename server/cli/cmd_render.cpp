@@ -73,15 +73,15 @@ Eigen::Vector3d parse_vector(const std::string& text, const std::string& flag) {
     try {
       size_t used = 0;
       v.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
+      if (used != item.size()) throw InputError(ErrorCode::invalid_value, flag, "trailing characters");
     } catch (const std::exception&) {
-      throw InputError("invalid_value", flag, "expected three numbers x,y,z, got '" + text + "'");
+      throw InputError(ErrorCode::invalid_value, flag, "expected three numbers x,y,z, got '" + text + "'");
     }
   }
-  if (v.size() != 3) throw InputError("invalid_value", flag, "expected three numbers x,y,z, got '" + text + "'");
+  if (v.size() != 3) throw InputError(ErrorCode::invalid_value, flag, "expected three numbers x,y,z, got '" + text + "'");
   const Eigen::Vector3d d(v[0], v[1], v[2]);
   if (!std::isfinite(d.norm()) || d.norm() == 0.0)
-    throw InputError("invalid_value", flag, "expected a non-zero finite direction, got '" + text + "'");
+    throw InputError(ErrorCode::invalid_value, flag, "expected a non-zero finite direction, got '" + text + "'");
   return d.normalized();
 }
 
@@ -148,9 +148,9 @@ void draw_debug_view(const RenderOptions& o, const Model& model, const MaterialL
                      const RenderSettings& s, const Pose& pose, const ViewGeometry& view, OverlayText text, json& out) {
 #if GLINT_HAVE_RASTER
   const DebugView kind = parse_debug_view(o.view, "--view");
-  if (o.out.out.empty()) throw InputError("missing_option", "--out", "--view needs --out FILE.png");
+  if (o.out.out.empty()) throw InputError(ErrorCode::missing_field, "--out", "--view needs --out FILE.png");
   if (std::filesystem::path(o.out.out).extension() != ".png")
-    throw InputError("invalid_value", "--out", "a view is written as PNG: expected FILE.png, got '" + o.out.out + "'");
+    throw InputError(ErrorCode::invalid_value, "--out", "a view is written as PNG: expected FILE.png, got '" + o.out.out + "'");
   RenderSettings rs = s;
   rs.earthshine = false;  // the raster engine draws direct sunlight only
   const auto engine = make_raster_engine(model, materials, rs);
@@ -179,7 +179,7 @@ void draw_debug_view(const RenderOptions& o, const Model& model, const MaterialL
   out["view_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 #else
   (void)model, (void)materials, (void)s, (void)pose, (void)view, (void)text, (void)out;
-  throw InputError("invalid_value", "--view", "this build has no raster engine (OSMesa was not found)");
+  throw InputError(ErrorCode::invalid_value, "--view", "this build has no raster engine (OSMesa was not found)");
 #endif
 }
 
@@ -226,16 +226,16 @@ void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
 
 void run(const GlobalOptions& g, const RenderOptions& o) {
   if (!o.scenario.empty()) return run_scenario(g, o);
-  if (!o.epoch.empty()) throw InputError("missing_option", "--epoch", "needs --scenario");
+  if (!o.epoch.empty()) throw InputError(ErrorCode::missing_field, "--epoch", "needs --scenario");
   for (auto [value, flag] : {std::pair{&o.model, "--model"}, {&o.sun_dir, "--sun-dir"}, {&o.obs_dir, "--obs-dir"}})
-    if (value->empty()) throw InputError("missing_option", flag, "required (or give --scenario F [--epoch T])");
+    if (value->empty()) throw InputError(ErrorCode::missing_field, flag, "required (or give --scenario F [--epoch T])");
   // (Anti)parallel Sun and observer directions are legitimate (zero phase): the camera then
   // picks a deterministic image "up" (OrthoCamera).
   const Eigen::Vector3d sun = parse_vector(o.sun_dir, "--sun-dir");
   const Eigen::Vector3d obs = parse_vector(o.obs_dir, "--obs-dir");
   const std::string engine_name = !o.engine.empty() ? o.engine : !o.view.empty() ? "raster" : setting::engine_default;
   if (!o.view.empty() && engine_name != "raster")
-    throw InputError("invalid_value", "--view", "debug views come from the raster engine (--engine raster)");
+    throw InputError(ErrorCode::invalid_value, "--view", "debug views come from the raster engine (--engine raster)");
   RenderSettings s = o.settings;
   s.bands = split(o.bands);
   try {
@@ -246,10 +246,10 @@ void run(const GlobalOptions& g, const RenderOptions& o) {
   ViewGeometry view{sun, obs, std::nullopt};
   if (s.earthshine) {
     if (o.earth_dir.empty() || !(o.earth_distance_m > 0.0))
-      throw InputError("missing_value", "--earthshine", "needs --earth-dir and --earth-distance-m");
+      throw InputError(ErrorCode::missing_field, "--earthshine", "needs --earth-dir and --earth-distance-m");
     view.earth = EarthshineGeometry{parse_vector(o.earth_dir, "--earth-dir"), o.earth_distance_m, 6378137.0};
     if (!(o.earth_distance_m > view.earth->earth_radius_m))
-      throw InputError("invalid_value", "--earth-distance-m", "must exceed the Earth radius (6378137 m)");
+      throw InputError(ErrorCode::invalid_value, "--earth-distance-m", "must exceed the Earth radius (6378137 m)");
   }
 
   const MaterialLibrary materials = MaterialLibrary::load_directory(assets_dir(g) + "/materials");

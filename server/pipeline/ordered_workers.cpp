@@ -1,3 +1,4 @@
+#include "dynamics/core/error.hpp"
 #include "server/pipeline/ordered_workers.hpp"
 
 #include <atomic>
@@ -10,7 +11,7 @@ namespace glint::server {
 void compute_rows_ordered(std::uint64_t n, int workers, RowSink& sink,
                           const std::function<LightCurveRow(std::uint64_t)>& compute, RunControl* control,
                           Executor* executor) {
-  if (workers < 1) throw std::invalid_argument("compute_rows_ordered: workers must be >= 1");
+  if (workers < 1) throw InternalError("compute_rows_ordered: workers must be >= 1");
   std::atomic<std::uint64_t> next{0}, done{0};
   std::atomic<bool> stop{false}, aborted{false};
   std::exception_ptr first_error;

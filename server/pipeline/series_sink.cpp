@@ -1,3 +1,4 @@
+#include "dynamics/core/error.hpp"
 #include "server/pipeline/series_sink.hpp"
 
 #include <limits>
@@ -18,11 +19,11 @@ void SeriesSink::push(LightCurveRow row) {
   check_row(layout_, row);
   std::lock_guard<std::mutex> lk(mu_);
   if (aborted_) return;
-  if (finished_) throw std::logic_error("SeriesSink: push after finish");
+  if (finished_) throw InternalError("SeriesSink: push after finish");
   if (row.index >= present_.size())
-    throw std::logic_error("SeriesSink: row " + std::to_string(row.index) + " of a " + std::to_string(present_.size()) +
+    throw InternalError("SeriesSink: row " + std::to_string(row.index) + " of a " + std::to_string(present_.size()) +
                            "-row series");
-  if (present_[row.index]) throw std::logic_error("SeriesSink: row " + std::to_string(row.index) + " pushed twice");
+  if (present_[row.index]) throw InternalError("SeriesSink: row " + std::to_string(row.index) + " pushed twice");
   present_[row.index] = true;
   ++received_;
   const std::size_t i = row.index;
@@ -47,10 +48,10 @@ void SeriesSink::abort() noexcept {
 
 void SeriesSink::finish(const nlohmann::json& metadata) {
   std::lock_guard<std::mutex> lk(mu_);
-  if (aborted_) throw std::logic_error("SeriesSink: finish after abort");
-  if (finished_) throw std::logic_error("SeriesSink: finish called twice");
+  if (aborted_) throw InternalError("SeriesSink: finish after abort");
+  if (finished_) throw InternalError("SeriesSink: finish called twice");
   if (received_ != present_.size())
-    throw std::logic_error("SeriesSink: " + std::to_string(received_) + " of " + std::to_string(present_.size()) +
+    throw InternalError("SeriesSink: " + std::to_string(received_) + " of " + std::to_string(present_.size()) +
                            " rows arrived");
   series_.metadata = metadata;
   finished_ = true;

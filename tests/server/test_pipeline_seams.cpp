@@ -189,7 +189,7 @@ TEST_CASE("400 curves over shared object assets use one engine and differ by cur
 
   // Assets built for another object do not fit.
   Scenario other = derive_scenario(base, {{"object", {{"model", "cube"}}}});
-  CHECK_THROWS_AS(Simulation(other, assets, SimulationOptions{GLINT_ASSETS_DIR, 1}), std::invalid_argument);
+  CHECK_THROWS_AS(Simulation(other, assets, SimulationOptions{GLINT_ASSETS_DIR, 1}), InternalError);
 }
 
 TEST_CASE("Curve 0 over shared assets is the single-curve result bit for bit", "[pipeline][seams]") {
