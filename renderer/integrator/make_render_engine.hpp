@@ -16,7 +16,7 @@ const std::vector<std::string>& render_engine_names();
 /// own). InputError naming the settings key, or "render.engine" for an unknown engine.
 void validate_engine_settings(const std::string& engine, const RenderSettings& settings);
 
-/// Builds engine `name` ("pathtrace", "raster"). InputError("invalid_value", "render.engine")
+/// Builds engine `name` ("pathtrace", "raster"). InputError(invalid_value, "render.engine")
 /// listing the available names for any other; errors of the settings name their key.
 std::unique_ptr<RenderEngine> make_render_engine(const std::string& name, const Model& model,
                                                  const MaterialLibrary& materials, const RenderSettings& settings);

@@ -22,7 +22,8 @@ struct SettingSpec {
 namespace setting {
 inline constexpr SettingSpec<int> spp{"spp", "--spp", 16, 2, 1 << 20,
                                       "Samples per pixel (even; the first pass with --target-noise)"};
-inline constexpr SettingSpec<double> target_noise{"target_noise", "--target-noise", 0.0, 0.0, 1.0,
+// (a 1σ goal above 50% is no measurement; 1 was never accepted by scenarios)
+inline constexpr SettingSpec<double> target_noise{"target_noise", "--target-noise", 0.0, 0.0, 0.5,
                                                   "Adaptive: target 1σ relative error per band (0 = off)"};
 inline constexpr SettingSpec<int> max_spp{"max_spp", "--max-spp", 4096, 2, 1 << 24,
                                           "Adaptive: samples per pixel budget (≥ spp)"};

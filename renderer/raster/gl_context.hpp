@@ -3,7 +3,7 @@
 // A GL context is current on one thread at a time, so every thread that renders gets its own,
 // created on first use and destroyed when the thread ends; nothing GL is shared across threads.
 // Failures (no OSMesa context, GL older than 4.5, shader or framebuffer errors) are
-// ComputeError("opengl", …): exit 3, never a crash.
+// ComputeError(opengl, …): exit 3, never a crash.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -34,7 +34,7 @@ ThreadContext& this_thread_context();
 /// Compiles and links a vertex + fragment program; ComputeError with the GL log on failure.
 unsigned build_program(const char* vertex_src, const char* fragment_src, const std::string& name);
 
-/// ComputeError("opengl", where + GL error) if glGetError() reports one.
+/// ComputeError(opengl, where + GL error) if glGetError() reports one.
 void check_gl(const char* where);
 
 }  // namespace glint::render::gl
