@@ -80,7 +80,7 @@ RasterEngine::RasterEngine(const Model& model, const MaterialLibrary& library, c
       const Eigen::Vector3f& a = part.mesh.positions[ix[0]];
       const Eigen::Vector3f n = (part.mesh.positions[ix[1]] - a).cross(part.mesh.positions[ix[2]] - a);
       if (!(n.norm() > 0.0f))
-        throw InputError(ErrorCode::invalid_mesh, "model '" + model.name + "' part '" + part.name + "'",
+        throw InputError(ErrorCode::invalid_model, "model '" + model.name + "' part '" + part.name + "'",
                          "triangle " + std::to_string(t) + " has zero area");
       const Eigen::Vector3f nn = n.normalized();
       m.tri_normal.back().push_back(nn);
