@@ -16,6 +16,7 @@ APT_PACKAGES=(
   liberfa-dev
   libboost-dev libboost-math-dev
   nlohmann-json3-dev libcli11-dev libsqlite3-dev
+  libfftw3-dev                # FFT power spectra (server/analysis)
   python3-venv
 )
 

@@ -1,6 +1,6 @@
 # glint_server: scenario schema, simulate pipeline, surveys, job store, HTTP API, CLI.
 glint_add_library(glint_server ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glint_server PUBLIC glint_renderer CLI11::CLI11 SQLite::SQLite3
+target_link_libraries(glint_server PUBLIC glint_renderer CLI11::CLI11 SQLite::SQLite3 PkgConfig::FFTW3
   cpprestsdk::cpprest OpenSSL::SSL OpenSSL::Crypto)
 
 add_executable(glint cli/main.cpp)
