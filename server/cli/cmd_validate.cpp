@@ -1,11 +1,14 @@
 // glint validate: checks scenario files without running them.
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "dynamics/core/error.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/global_options.hpp"
 #include "server/scenario/scenario.hpp"
 #include "server/scenario/scenario_check.hpp"
+#include "server/survey/survey_spec.hpp"
 
 namespace glint::cli {
 namespace {
@@ -29,6 +32,29 @@ nlohmann::json summary(const server::Scenario& s, const std::string& path) {
   return j;
 }
 
+// A survey file (glint.survey/1) is recognised by its schema; unreadable JSON goes the scenario way.
+bool is_survey_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const auto doc = nlohmann::json::parse(ss.str(), nullptr, false);
+  return !doc.is_discarded() && server::is_survey_document(doc);
+}
+
+// Every curve's scenario is parsed; the references (model, site, materials) of the first are checked.
+nlohmann::json validate_survey(const std::string& path, const std::string& assets) {
+  const server::SurveySpec spec = server::load_survey_file(path);
+  for (std::size_t i = 0; i < spec.curve_count(); ++i) {
+    try {
+      server::Scenario s = server::parse_scenario(server::survey_curve(spec, i).scenario);
+      if (i == 0) server::check_scenario_references(s, assets);
+    } catch (const InputError& e) {
+      throw InputError(e.code(), "curve " + std::to_string(i) + " " + e.where(), e.message() + " (after applying the variations)");
+    }
+  }
+  return {{"file", path}, {"valid", true}, {"kind", "survey"}, {"name", spec.name}, {"curves", spec.curve_count()}};
+}
+
 }  // namespace
 
 Command add_validate_command(CLI::App& app, const GlobalOptions& global) {
@@ -41,6 +67,12 @@ Command add_validate_command(CLI::App& app, const GlobalOptions& global) {
     nlohmann::json report = nlohmann::json::array();
     for (const auto& f : args->files) {
       try {
+        if (is_survey_file(f)) {
+          report.push_back(validate_survey(f, assets_dir(global)));
+          if (args->format == "text")
+            std::cout << "ok: " << f << ": survey, " << report.back()["curves"].get<std::size_t>() << " curves\n";
+          continue;
+        }
         server::Scenario s = server::load_scenario_file(f);
         server::check_scenario_references(s, assets_dir(global));
         report.push_back(summary(s, f));

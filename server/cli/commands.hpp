@@ -23,5 +23,7 @@ Command add_models_command(CLI::App& app, const GlobalOptions& global);
 Command add_geometry_command(CLI::App& app, const GlobalOptions& global);
 Command add_attitude_command(CLI::App& app, const GlobalOptions& global);
 Command add_render_command(CLI::App& app, const GlobalOptions& global);
+Command add_analyze_command(CLI::App& app, const GlobalOptions& global);
+Command add_survey_command(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace glint::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
 
   std::vector<cli::Command> commands = {
       // one line per subcommand (keep sorted by name)
+      cli::add_analyze_command(app, global),
       cli::add_attitude_command(app, global),
       cli::add_bands_command(app, global),
       cli::add_geometry_command(app, global),
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
       cli::add_plot_command(app, global),
       cli::add_render_command(app, global),
       cli::add_simulate_command(app, global),
+      cli::add_survey_command(app, global),
       cli::add_validate_command(app, global),
   };
 
