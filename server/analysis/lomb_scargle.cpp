@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <complex>
 
 #include "dynamics/core/error.hpp"
 
@@ -21,17 +20,26 @@ std::vector<double> normalised_weights(const TimeSeries& s) {
   return w;
 }
 
-// exp(i 2 pi f_k t) for consecutive grid frequencies by complex rotation, re-seeded every
-// kReseed steps from std::polar so rounding never accumulates beyond ~1e-13.
+// cos/sin(2 pi f_k t) for consecutive grid frequencies by rotation (plain doubles: std::complex
+// multiplication goes through __muldc3 without -ffast-math), re-seeded every kReseed steps so
+// rounding never accumulates beyond ~1e-13.
 template <class Fn>
 void for_each_phase(double t, const FrequencyGrid& g, Fn&& fn) {
-  constexpr std::size_t kReseed = 64;
-  const std::complex<double> step = std::polar(1.0, kTwoPi * std::fmod(g.df_hz * t, 1.0));
-  std::complex<double> z;
-  for (std::size_t k = 0; k < g.count; ++k) {
-    if (k % kReseed == 0) z = std::polar(1.0, kTwoPi * std::fmod(g.at(k) * t, 1.0));
-    fn(k, z);
-    z *= step;
+  constexpr std::size_t kReseed = 128;
+  const double step = kTwoPi * std::fmod(g.df_hz * t, 1.0);
+  const double cs = std::cos(step), ss = std::sin(step);
+  double c = 1.0, sn = 0.0;
+  for (std::size_t k0 = 0; k0 < g.count; k0 += kReseed) {
+    const double x = kTwoPi * std::fmod(g.at(k0) * t, 1.0);
+    c = std::cos(x);
+    sn = std::sin(x);
+    const std::size_t k1 = std::min(g.count, k0 + kReseed);
+    for (std::size_t k = k0; k < k1; ++k) {
+      fn(k, c, sn);
+      const double cn = c * cs - sn * ss;
+      sn = sn * cs + c * ss;
+      c = cn;
+    }
   }
 }
 
@@ -65,8 +73,7 @@ std::vector<double> lomb_scargle_power(const TimeSeries& s, const FrequencyGrid&
       CC(g.count, 0.0), CS(g.count, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const double wi = w[i], wy = w[i] * (s.y[i] - ymean);
-    for_each_phase(s.t_s[i], g, [&](std::size_t k, std::complex<double> z) {
-      const double c = z.real(), sn = z.imag();
+    for_each_phase(s.t_s[i], g, [&](std::size_t k, double c, double sn) {
       C[k] += wi * c;
       S[k] += wi * sn;
       YC[k] += wy * c;
@@ -120,12 +127,18 @@ double false_alarm_probability(double power, const TimeSeries& s, double f_max_h
 }
 
 std::vector<double> spectral_window(const TimeSeries& s, const FrequencyGrid& g) {
-  const std::vector<double> w = normalised_weights(s);
-  std::vector<std::complex<double>> acc(g.count);
-  for (std::size_t i = 0; i < s.size(); ++i)
-    for_each_phase(s.t_s[i], g, [&](std::size_t k, std::complex<double> z) { acc[k] += w[i] * z; });
+  // The sampling pattern alone: equal weights, whatever the errors.
+  const std::vector<double> w(s.size(), 1.0 / static_cast<double>(std::max<std::size_t>(s.size(), 1)));
+  std::vector<double> re(g.count, 0.0), im(g.count, 0.0);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double wi = w[i];
+    for_each_phase(s.t_s[i], g, [&](std::size_t k, double c, double sn) {
+      re[k] += wi * c;
+      im[k] += wi * sn;
+    });
+  }
   std::vector<double> p(g.count);
-  for (std::size_t k = 0; k < g.count; ++k) p[k] = std::norm(acc[k]);
+  for (std::size_t k = 0; k < g.count; ++k) p[k] = re[k] * re[k] + im[k] * im[k];
   return p;
 }
 

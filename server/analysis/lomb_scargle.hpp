@@ -35,7 +35,7 @@ double false_alarm_probability(double power, const TimeSeries& series, double f_
 /// Single-frequency false-alarm probability (1 - power)^((N-3)/2).
 double false_alarm_single(double power, std::size_t n);
 
-/// Spectral window |sum_i w_i exp(2 pi i f t_i)|^2 (sum w = 1): the periodogram of the sampling
+/// Spectral window |sum_i exp(2 pi i f t_i)|^2 / N^2 (equal weights): the periodogram of the sampling
 /// pattern; its peaks are where aliases of a real signal appear.
 std::vector<double> spectral_window(const TimeSeries& series, const FrequencyGrid& grid);
 

@@ -119,7 +119,8 @@ PeakResult extract_peaks(const TimeSeries& s, const PeakOptions& opt) {
 
   // Aliases: window peaks up to just beyond the sampling frequency (for even sampling the
   // window repeats at 1/dt, so f and 1/dt - f are indistinguishable).
-  const FrequencyGrid wg = auto_frequency_grid(s, opt.samples_per_peak, 1.0, 0.5 / T, 1.05 / dt);
+  // The window's peaks are 1/T wide: 3 grid points per resolution element find them.
+  const FrequencyGrid wg = auto_frequency_grid(s, 3.0, 1.0, 0.5 / T, 1.05 / dt);
   const std::vector<double> wp = spectral_window(s, wg);
   for (std::size_t k : local_maxima(wp)) {
     if (out.window_peaks_hz.size() >= 4 || wp[k] < 0.1) break;

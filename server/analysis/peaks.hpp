@@ -21,7 +21,7 @@ struct PeakOptions {
   /// Where the prewhitening looks for the next peak: the GLS periodogram, or (even sampling
   /// only) the zero-padded FFT power spectrum. Power and FAP are always the GLS values there.
   Estimator estimator = Estimator::lomb_scargle;
-  double samples_per_peak = 10.0;  ///< grid oversampling of the 1/T resolution
+  double samples_per_peak = 5.0;   ///< grid oversampling of the 1/T resolution (the fit refines)
   double f_min_hz = -1.0;          ///< default 1/T: below one cycle per baseline is trend
   double f_max_hz = -1.0;          ///< default the Nyquist frequency of the median cadence
   double fap_threshold = 0.01;     ///< a peak is "significant" below this FAP

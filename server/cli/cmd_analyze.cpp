@@ -17,7 +17,7 @@ namespace glint::cli {
 namespace {
 
 struct AnalyzeArgs {
-  std::string csv, band, format = "table", plots, quantity = "mag", method = "lomb-scargle";
+  std::string csv, band, format = "table", plots, quantity = "mag", method = "lomb-scargle", weights = "sigma";
   int detrend = 2, peaks = 5;
   double fap = 0.01, fold_period_s = 0.0, min_ratio = 1.0;
   std::optional<double> p_phi_s, p_psi_s;
@@ -67,6 +67,8 @@ Command add_analyze_command(CLI::App& app, const GlobalOptions& global) {
   sub->add_flag("--no-plots", o->no_plots, "Write no PNGs");
   sub->add_option("--quantity", o->quantity, "Analyse magnitudes or relative flux")->check(CLI::IsMember({"mag", "flux"}))->capture_default_str();
   sub->add_option("--method", o->method, "Where the peaks are searched")->check(CLI::IsMember({"lomb-scargle", "fft"}))->capture_default_str();
+  sub->add_option("--weights", o->weights, "Weight samples by 1/sigma^2 from mag_<band>_sigma, or not (simulated curves: their Monte-Carlo sigma peaks on glints)")
+      ->check(CLI::IsMember({"sigma", "none"}))->capture_default_str();
   sub->add_option("--detrend", o->detrend, "Polynomial order removed first (-1: none)")->check(CLI::Range(-1, 5))->capture_default_str();
   sub->add_option("--peaks", o->peaks, "Peaks to extract")->check(CLI::Range(1, 20))->capture_default_str();
   sub->add_option("--fap", o->fap, "False-alarm probability below which a peak is significant")->check(CLI::Range(1e-300, 1.0))->capture_default_str();
@@ -76,7 +78,8 @@ Command add_analyze_command(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--min-ratio", o->min_ratio, "Lower bound of P_psi/P_phi for candidate pairs (eq. 6.5/6.6)")->check(CLI::PositiveNumber)->capture_default_str();
   auto run = [o, &global]() {
     (void)global;
-    const analysis::CsvCurve c = analysis::read_series_csv(o->csv, o->band);
+    analysis::CsvCurve c = analysis::read_series_csv(o->csv, o->band);
+    if (o->weights == "none") c.series.sigma.clear();
     analysis::AnalysisOptions ao;
     ao.quantity = o->quantity;
     ao.detrend_order = o->detrend;

@@ -105,17 +105,14 @@ void run_curve(const SurveySpec& spec, const SurveyCurve& curve, const SurveyRun
   std::size_t band = 0;
   for (std::size_t b = 0; b < sim.layout().bands.size(); ++b)
     if (sim.layout().bands[b] == spec.analysis.band) band = b;
+  // Unweighted: the renderer's Monte-Carlo sigma is largest on the glints, so weighting by it
+  // would suppress exactly the features whose frequencies the survey is after.
   analysis::TimeSeries series;
-  bool sigma_ok = true;
   for (const auto& r : rows)
     if (r.bands[band].mag) {
       series.t_s.push_back(r.t_s);
       series.y.push_back(*r.bands[band].mag);
-      const auto& s = r.bands[band].mag_sigma;
-      if (s && *s > 0.0) series.sigma.push_back(*s);
-      else sigma_ok = false;
     }
-  if (!sigma_ok) series.sigma.clear();
   const std::size_t c_phi = column_of(sim.layout(), "p_phi_s"), c_psi = column_of(sim.layout(), "p_psi_s");
   const double p_phi = rows.empty() || c_phi >= rows[0].extra.size() ? NAN : rows[0].extra[c_phi];
   const double p_psi = rows.empty() || c_psi >= rows[0].extra.size() ? NAN : rows[0].extra[c_psi];

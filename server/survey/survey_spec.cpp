@@ -180,7 +180,7 @@ SurveyAnalysisSpec parse_analysis(std::optional<JsonReader> r) {
   s.max_peaks = static_cast<int>(r->opt_int("max_peaks", 1, 20).value_or(5));
   s.estimator = r->opt_enum("estimator", {"lomb-scargle", "fft"}).value_or("lomb-scargle");
   s.fap_threshold = r->get_number_or("fap_threshold", 0.01, Range{0.0, 1.0, true, false});
-  s.samples_per_peak = r->get_number_or("samples_per_peak", 10.0, Range::closed(1.0, 100.0));
+  s.samples_per_peak = r->get_number_or("samples_per_peak", 5.0, Range::closed(1.0, 100.0));
   r->finish();
   return s;
 }

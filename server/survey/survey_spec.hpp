@@ -27,7 +27,7 @@ struct SurveyAnalysisSpec {
   int max_peaks = 5;
   std::string estimator = "lomb-scargle";  ///< | "fft"
   double fap_threshold = 0.01;
-  double samples_per_peak = 10.0;
+  double samples_per_peak = 5.0;
 };
 
 struct SurveySpec {
