@@ -10,7 +10,7 @@ namespace {
 
 TimeSeries to_quantity(const TimeSeries& s, const std::string& quantity) {
   if (quantity == "mag") return s;
-  if (quantity != "flux") throw InputError("invalid_value", "quantity", "expected \"mag\" or \"flux\", got \"" + quantity + "\"");
+  if (quantity != "flux") throw InputError(ErrorCode::invalid_value, "quantity", "expected \"mag\" or \"flux\", got \"" + quantity + "\"");
   std::vector<double> sorted = s.y;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double m0 = sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
@@ -54,7 +54,7 @@ double label_tolerance_hz(const CurveAnalysis& a, const Peak& p) {
 CurveAnalysis analyze_series(const TimeSeries& input, const AnalysisOptions& o) {
   check_series(input, "light curve");
   if (input.size() < 8)
-    throw InputError("too_few_samples", "light curve", "frequency analysis needs at least 8 observable samples, got " +
+    throw InputError(ErrorCode::invalid_value, "light curve", "frequency analysis needs at least 8 observable samples, got " +
                                                            std::to_string(input.size()));
   CurveAnalysis a;
   a.quantity = o.quantity;
@@ -72,7 +72,7 @@ CurveAnalysis analyze_series(const TimeSeries& input, const AnalysisOptions& o) 
   a.series = o.detrend_order >= 0 ? detrend(q, o.detrend_order, &a.trend) : q;
   PeakOptions po = o.peaks;
   if (po.estimator == Estimator::fft && !a.even)
-    throw InputError("uneven_sampling", "--method", "fft needs evenly spaced samples without gaps; use lomb-scargle");
+    throw InputError(ErrorCode::invalid_value, "--method", "fft needs evenly spaced samples without gaps; use lomb-scargle");
   a.result = extract_peaks(a.series, po);
   if (a.even && a.series.size() >= 4) a.fft = fft_power_spectrum(a.series, 4);
   for (const Peak& p : a.result.peaks) {

@@ -101,7 +101,7 @@ void write_png(const cv::Mat& image, const std::string& path) {
   } catch (const cv::Exception&) {
     ok = false;
   }
-  if (!ok) throw ComputeError("io_error", "cannot write " + path);
+  if (!ok) throw ComputeError(ErrorCode::io_error, "cannot write " + path);
 }
 
 }  // namespace glint::analysis

@@ -15,7 +15,7 @@ double Trend::eval(double t_s) const {
 }
 
 Trend fit_trend(const TimeSeries& s, int order) {
-  if (order < 0 || order > 5) throw InputError("invalid_value", "detrend", "order must be 0..5, got " + std::to_string(order));
+  if (order < 0 || order > 5) throw InputError(ErrorCode::invalid_value, "detrend", "order must be 0..5, got " + std::to_string(order));
   Trend tr;
   const std::size_t n = s.size();
   // With fewer samples than coefficients the fit is undetermined: lower the order.

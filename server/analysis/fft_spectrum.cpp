@@ -18,9 +18,9 @@ std::mutex& planner_mutex() {
 }  // namespace
 
 Spectrum fft_power_spectrum(const TimeSeries& s, int oversample) {
-  if (s.size() < 4) throw InputError("too_few_samples", "fft", "needs at least 4 samples, got " + std::to_string(s.size()));
-  if (!evenly_sampled(s)) throw InputError("uneven_sampling", "fft", "the FFT needs evenly spaced samples (use Lomb-Scargle)");
-  if (oversample < 1 || oversample > 64) throw InputError("invalid_value", "fft", "oversample must be 1..64");
+  if (s.size() < 4) throw InputError(ErrorCode::invalid_value, "fft", "needs at least 4 samples, got " + std::to_string(s.size()));
+  if (!evenly_sampled(s)) throw InputError(ErrorCode::invalid_value, "fft", "the FFT needs evenly spaced samples (use Lomb-Scargle)");
+  if (oversample < 1 || oversample > 64) throw InputError(ErrorCode::invalid_value, "fft", "oversample must be 1..64");
   const int n = static_cast<int>(s.size());
   const int m = n * oversample;
   const double mean = std::accumulate(s.y.begin(), s.y.end(), 0.0) / n;

@@ -79,7 +79,7 @@ double SinusoidFit::eval(double t_s) const {
 SinusoidFit fit_sinusoids(const TimeSeries& s, const std::vector<double>& f0, int max_iterations) {
   const std::size_t n = s.size(), k = f0.size();
   if (n <= 1 + 3 * k)
-    throw InputError("too_few_samples", "fourier fit", std::to_string(k) + " frequencies need more than " +
+    throw InputError(ErrorCode::invalid_value, "fourier fit", std::to_string(k) + " frequencies need more than " +
                                                            std::to_string(1 + 3 * k) + " samples, got " + std::to_string(n));
   SinusoidFit fit;
   fit.t_ref_s = 0.5 * (s.t_s.front() + s.t_s.back());
@@ -144,7 +144,7 @@ SinusoidFit fit_sinusoids(const TimeSeries& s, const std::vector<double>& f0, in
 }
 
 TwoPeriodFit fit_two_period_series(const TimeSeries& s, double f_phi, double f_psi, int m) {
-  if (m < 1 || m > 8) throw InputError("invalid_value", "fourier fit", "order m must be 1..8");
+  if (m < 1 || m > 8) throw InputError(ErrorCode::invalid_value, "fourier fit", "order m must be 1..8");
   std::vector<double> f;
   for (int i = 1; i <= m; ++i) f.push_back(i * f_phi);
   for (int j = 1; j <= m; ++j)

@@ -31,7 +31,7 @@ std::string HarmonicLabel::text() const {
 }
 
 HarmonicLabel label_frequency(double f, double f_phi, double f_psi, double tol, int max_order) {
-  if (!(f_phi > 0.0) || !(f_psi > 0.0)) throw InputError("invalid_value", "harmonics", "f_phi and f_psi must be positive");
+  if (!(f_phi > 0.0) || !(f_psi > 0.0)) throw InputError(ErrorCode::invalid_value, "harmonics", "f_phi and f_psi must be positive");
   HarmonicLabel best, nearest;
   bool have_best = false, have_nearest = false;
   for (int a = -max_order; a <= max_order; ++a)
@@ -63,7 +63,7 @@ HarmonicLabel label_frequency(double f, double f_phi, double f_psi, double tol, 
 
 std::vector<PeriodPair> rank_period_pairs(const std::vector<double>& peaks, const TimeSeries& series,
                                           const PeriodPairOptions& o) {
-  if (!(o.tolerance_hz > 0.0)) throw InputError("invalid_value", "harmonics", "tolerance must be positive");
+  if (!(o.tolerance_hz > 0.0)) throw InputError(ErrorCode::invalid_value, "harmonics", "tolerance must be positive");
   const std::size_t n = std::min<std::size_t>(peaks.size(), 6);
   std::vector<PeriodPair> cands;
   std::set<std::pair<long long, long long>> seen;

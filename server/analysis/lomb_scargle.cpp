@@ -48,26 +48,26 @@ void for_each_phase(double t, const FrequencyGrid& g, Fn&& fn) {
 FrequencyGrid auto_frequency_grid(const TimeSeries& s, double spp, double nyquist_factor,
                                   double f_min_hz, double f_max_hz) {
   const double T = s.baseline_s();
-  if (!(T > 0.0)) throw InputError("too_few_samples", "frequency grid", "needs at least two samples at different times");
-  if (!(spp > 0.0) || !(nyquist_factor > 0.0)) throw InputError("invalid_value", "frequency grid", "samples_per_peak and nyquist_factor must be positive");
+  if (!(T > 0.0)) throw InputError(ErrorCode::invalid_value, "frequency grid", "needs at least two samples at different times");
+  if (!(spp > 0.0) || !(nyquist_factor > 0.0)) throw InputError(ErrorCode::invalid_value, "frequency grid", "samples_per_peak and nyquist_factor must be positive");
   FrequencyGrid g;
   g.df_hz = 1.0 / (T * spp);
   g.f_min_hz = f_min_hz >= 0.0 ? f_min_hz : 0.5 * g.df_hz;
   const double fmax = f_max_hz > 0.0 ? f_max_hz : nyquist_factor * 0.5 * static_cast<double>(s.size()) / T;
-  if (!(fmax > g.f_min_hz)) throw InputError("invalid_value", "frequency grid", "maximum frequency must exceed the minimum");
+  if (!(fmax > g.f_min_hz)) throw InputError(ErrorCode::invalid_value, "frequency grid", "maximum frequency must exceed the minimum");
   g.count = 1 + static_cast<std::size_t>(std::llround((fmax - g.f_min_hz) / g.df_hz));
   return g;
 }
 
 std::vector<double> lomb_scargle_power(const TimeSeries& s, const FrequencyGrid& g) {
   const std::size_t n = s.size();
-  if (n < 3) throw InputError("too_few_samples", "lomb-scargle", "needs at least 3 samples, got " + std::to_string(n));
+  if (n < 3) throw InputError(ErrorCode::invalid_value, "lomb-scargle", "needs at least 3 samples, got " + std::to_string(n));
   const std::vector<double> w = normalised_weights(s);
   double ymean = 0.0;
   for (std::size_t i = 0; i < n; ++i) ymean += w[i] * s.y[i];
   double yy = 0.0;
   for (std::size_t i = 0; i < n; ++i) yy += w[i] * (s.y[i] - ymean) * (s.y[i] - ymean);
-  if (!(yy > 0.0)) throw InputError("constant_series", "lomb-scargle", "the values are constant: no periodic signal");
+  if (!(yy > 0.0)) throw InputError(ErrorCode::invalid_value, "lomb-scargle", "the values are constant: no periodic signal");
   // Weighted sums per frequency: C, S, YC, YS, CC, CS (SS = 1 - CC). y is centred, so Y = 0.
   std::vector<double> C(g.count, 0.0), S(g.count, 0.0), YC(g.count, 0.0), YS(g.count, 0.0),
       CC(g.count, 0.0), CS(g.count, 0.0);

@@ -37,7 +37,7 @@ std::vector<std::size_t> local_maxima(const std::vector<double>& p) {
 
 PeakResult extract_peaks(const TimeSeries& s, const PeakOptions& opt) {
   if (s.size() < 8)
-    throw InputError("too_few_samples", "analysis", "frequency analysis needs at least 8 samples, got " + std::to_string(s.size()));
+    throw InputError(ErrorCode::invalid_value, "analysis", "frequency analysis needs at least 8 samples, got " + std::to_string(s.size()));
   PeakResult out;
   const double T = s.baseline_s();
   out.resolution_hz = 1.0 / T;
@@ -49,7 +49,7 @@ PeakResult extract_peaks(const TimeSeries& s, const PeakOptions& opt) {
   out.periodogram = lomb_scargle(s, out.grid);
   const bool use_fft = opt.estimator == Estimator::fft;
   if (use_fft && !evenly_sampled(s))
-    throw InputError("uneven_sampling", "analysis", "the FFT estimator needs evenly spaced samples (use lomb-scargle)");
+    throw InputError(ErrorCode::invalid_value, "analysis", "the FFT estimator needs evenly spaced samples (use lomb-scargle)");
   const int oversample = std::clamp(static_cast<int>(std::lround(opt.samples_per_peak)), 1, 64);
 
   // Prewhitening.

@@ -10,10 +10,10 @@ namespace glint::analysis {
 namespace {
 
 void check(const TimeSeries& s, const FoldOptions& o) {
-  if (s.size() < 4) throw InputError("too_few_samples", "phase folding", "needs at least 4 samples");
+  if (s.size() < 4) throw InputError(ErrorCode::invalid_value, "phase folding", "needs at least 4 samples");
   if (!(o.p_min_s > 0.0 && o.p_max_s > o.p_min_s))
-    throw InputError("invalid_value", "phase folding", "needs 0 < p_min < p_max");
-  if (o.count < 2 || o.bins < 2) throw InputError("invalid_value", "phase folding", "needs count >= 2 and bins >= 2");
+    throw InputError(ErrorCode::invalid_value, "phase folding", "needs 0 < p_min < p_max");
+  if (o.count < 2 || o.bins < 2) throw InputError(ErrorCode::invalid_value, "phase folding", "needs count >= 2 and bins >= 2");
 }
 
 double total_ss(const TimeSeries& s) {

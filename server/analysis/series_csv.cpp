@@ -29,7 +29,7 @@ double number(const std::string& cell, const std::string& where) {
   if (!cell.empty() && cell[0] == '+') ++b;
   auto res = std::from_chars(b, cell.data() + cell.size(), v);
   if (res.ec != std::errc() || res.ptr != cell.data() + cell.size())
-    throw InputError("invalid_value", where, "expected a number, found '" + cell + "'");
+    throw InputError(ErrorCode::invalid_value, where, "expected a number, found '" + cell + "'");
   return v;
 }
 
@@ -37,7 +37,7 @@ double number(const std::string& cell, const std::string& where) {
 
 CsvCurve read_series_csv(const std::string& path, const std::string& band) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("file_not_found", path, "cannot open the light curve");
+  if (!in) throw InputError(ErrorCode::file_not_found, path, "cannot open the light curve");
   std::string line;
   std::size_t line_no = 0;
   std::vector<std::string> header;
@@ -47,7 +47,7 @@ CsvCurve read_series_csv(const std::string& path, const std::string& band) {
     header = split(line);
     break;
   }
-  if (header.empty()) throw InputError("invalid_value", path, "empty file, expected a CSV header");
+  if (header.empty()) throw InputError(ErrorCode::invalid_value, path, "empty file, expected a CSV header");
   const std::size_t none = header.size();
   std::size_t t_col = none, epoch_col = none, mag_col = none, sigma_col = none, phi_col = none, psi_col = none;
   CsvCurve c;
@@ -61,14 +61,14 @@ CsvCurve read_series_csv(const std::string& path, const std::string& band) {
       c.bands.push_back(h.substr(4));
   }
   const std::string where = path + " line " + std::to_string(line_no);
-  if (t_col == none && epoch_col == none) throw InputError("missing_field", where, "expected a t_s or epoch_utc column");
-  if (c.bands.empty()) throw InputError("missing_field", where, "expected at least one mag_<band> column");
+  if (t_col == none && epoch_col == none) throw InputError(ErrorCode::missing_field, where, "expected a t_s or epoch_utc column");
+  if (c.bands.empty()) throw InputError(ErrorCode::missing_field, where, "expected at least one mag_<band> column");
   c.band = band.empty() ? c.bands.front() : band;
   for (std::size_t i = 0; i < header.size(); ++i) {
     if (header[i] == "mag_" + c.band) mag_col = i;
     if (header[i] == "mag_" + c.band + "_sigma") sigma_col = i;
   }
-  if (mag_col == none) throw InputError("missing_field", where, "no column mag_" + c.band);
+  if (mag_col == none) throw InputError(ErrorCode::missing_field, where, "no column mag_" + c.band);
   std::optional<Epoch> t0;
   bool all_sigma = sigma_col != none;
   std::vector<double> sig;
@@ -78,7 +78,7 @@ CsvCurve read_series_csv(const std::string& path, const std::string& band) {
     const std::string at = path + " line " + std::to_string(line_no);
     const auto cells = split(line);
     if (cells.size() != header.size())
-      throw InputError("invalid_value", at, std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
+      throw InputError(ErrorCode::invalid_value, at, std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
     ++c.rows;
     if (cells[mag_col].empty()) {
       ++c.skipped;

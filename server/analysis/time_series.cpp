@@ -25,14 +25,15 @@ bool evenly_sampled(const TimeSeries& s) {
 }
 
 void check_series(const TimeSeries& s, const char* where) {
-  auto fail = [&](const std::string& m) { throw InputError("invalid_series", where, m); };
+  auto fail = [&](const std::string& m) { throw InputError(ErrorCode::invalid_value, where, m); };
+  auto fail_increasing = [&](const std::string& m) { throw InputError(ErrorCode::not_increasing, where, m); };
   if (s.y.size() != s.t_s.size()) fail("times and values differ in length");
   if (!s.sigma.empty() && s.sigma.size() != s.t_s.size()) fail("sigma differs in length from the times");
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (!std::isfinite(s.t_s[i]) || !std::isfinite(s.y[i]))
       fail("sample " + std::to_string(i) + " is not finite");
     if (i > 0 && !(s.t_s[i] > s.t_s[i - 1]))
-      fail("times must increase strictly (sample " + std::to_string(i) + ")");
+      fail_increasing("times must increase strictly (sample " + std::to_string(i) + ")");
     if (!s.sigma.empty() && !(s.sigma[i] > 0.0 && std::isfinite(s.sigma[i])))
       fail("sigma of sample " + std::to_string(i) + " must be positive and finite");
   }

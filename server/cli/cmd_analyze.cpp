@@ -90,7 +90,7 @@ Command add_analyze_command(CLI::App& app, const GlobalOptions& global) {
     ao.p_psi_s = o->p_psi_s ? o->p_psi_s : c.p_psi_s;
     ao.pair_min_ratio = o->min_ratio;
     if (ao.p_phi_s.has_value() != ao.p_psi_s.has_value())
-      throw InputError("missing_field", ao.p_phi_s ? "--p-psi" : "--p-phi", "labels need both P_phi and P_psi");
+      throw InputError(ErrorCode::missing_field, ao.p_phi_s ? "--p-psi" : "--p-phi", "labels need both P_phi and P_psi");
     const analysis::CurveAnalysis a = analysis::analyze_series(c.series, ao);
     std::string png_periodogram, png_folded;
     if (!o->no_plots && !a.result.periodogram.power.empty()) {

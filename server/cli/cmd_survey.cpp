@@ -31,7 +31,7 @@ void parse_shard(const std::string& text, std::size_t& i, std::size_t& n) {
   unsigned long a = 0, b = 0;
   char tail = 0;
   if (std::sscanf(text.c_str(), "%lu/%lu%c", &a, &b, &tail) != 2 || b < 1 || a >= b)
-    throw InputError("invalid_value", "--shard", "expected i/N with 0 <= i < N (e.g. 3/8), got \"" + text + "\"");
+    throw InputError(ErrorCode::invalid_value, "--shard", "expected i/N with 0 <= i < N (e.g. 3/8), got \"" + text + "\"");
   i = a;
   n = b;
 }
@@ -57,8 +57,8 @@ Command add_survey_command(CLI::App& app, const GlobalOptions& global) {
       if (!global.quiet) std::fprintf(stderr, "merged %zu folder(s) into %s\n", o->merge_dirs.size(), o->merge_out.c_str());
       return;
     }
-    if (o->survey.empty()) throw InputError("missing_field", "survey", "a survey file is required (or `glint survey merge`)");
-    if (o->out.empty()) throw InputError("missing_field", "--out", "an output folder is required");
+    if (o->survey.empty()) throw InputError(ErrorCode::missing_field, "survey", "a survey file is required (or `glint survey merge`)");
+    if (o->out.empty()) throw InputError(ErrorCode::missing_field, "--out", "an output folder is required");
     server::SurveyRunOptions ro;
     parse_shard(o->shard, ro.shard_index, ro.shard_count);
     const server::SurveySpec spec = server::load_survey_file(o->survey);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -12,6 +13,7 @@
 #include "dynamics/time/epoch.hpp"
 #include "server/analysis/analyze_curve.hpp"
 #include "server/output/number_format.hpp"
+#include "server/pipeline/object_assets.hpp"
 #include "server/pipeline/simulation.hpp"
 #include "server/scenario/scenario.hpp"
 #include "server/survey/survey_results.hpp"
@@ -84,11 +86,30 @@ struct CurveTimes {
   std::uint64_t epochs = 0;
 };
 
+// Object assets (model, materials, bands, engine with its BVHs) shared by every curve whose
+// /object and /render sections are the same: a pole survey builds one BVH.
+class AssetCache {
+ public:
+  std::shared_ptr<const ObjectAssets> get(const Scenario& sc, const std::string& assets_dir) {
+    const std::string key = sc.source.value("object", nlohmann::json()).dump() + sc.source.value("render", nlohmann::json()).dump();
+    std::lock_guard<std::mutex> lock(mu_);
+    auto& slot = cache_[key];
+    if (!slot) slot = build_object_assets(sc, assets_dir, 1);
+    return slot;
+  }
+
+ private:
+  std::mutex mu_;
+  std::map<std::string, std::shared_ptr<const ObjectAssets>> cache_;
+};
+
 // One curve: simulate, analyse, write its files (record last). Throws Cancelled.
-void run_curve(const SurveySpec& spec, const SurveyCurve& curve, const SurveyRunOptions& o, CurveTimes& times) {
+void run_curve(const SurveySpec& spec, const SurveyCurve& curve, const SurveyRunOptions& o, AssetCache& assets,
+               CurveTimes& times) {
   auto t0 = Clock::now();
   const Scenario sc = parse_scenario(curve.scenario);
-  Simulation sim(sc, SimulationOptions{o.assets_dir, 1});
+  // The curve index is part of every sampling key: curves get independent noise from one seed.
+  Simulation sim(sc, assets.get(sc, o.assets_dir), SimulationOptions{o.assets_dir, 1, curve.index});
   times.setup_s += since(t0);
   t0 = Clock::now();
   std::vector<LightCurveRow> rows;
@@ -193,19 +214,19 @@ void prepare_dir(const SurveySpec& spec, const SurveyRunOptions& o) {
   const std::string mpath = o.out_dir + "/manifest.json";
   if (fs::exists(mpath)) {
     if (!o.resume)
-      throw InputError("output_exists", o.out_dir, "holds a survey already; pass --resume to continue it or choose another --out");
+      throw InputError(ErrorCode::conflicting_fields, o.out_dir, "holds a survey already; pass --resume to continue it or choose another --out");
     json old;
     try {
       old = json::parse(read_text_file(mpath));
     } catch (const json::exception&) {
-      throw InputError("invalid_json", mpath, "is not a survey manifest");
+      throw InputError(ErrorCode::invalid_json, mpath, "is not a survey manifest");
     }
     if (old.value("fingerprint", "") != manifest["fingerprint"] || old.value("shard", json()) != manifest["shard"] ||
         old.value("keep", "") != manifest["keep"])
-      throw InputError("survey_mismatch", mpath, "was written by a different survey, shard or --keep; cannot resume into it");
+      throw InputError(ErrorCode::inconsistent, mpath, "was written by a different survey, shard or --keep; cannot resume into it");
   } else {
     if (o.resume && fs::exists(o.out_dir) && !fs::is_empty(o.out_dir))
-      throw InputError("output_exists", o.out_dir, "is not empty and has no manifest.json: not a survey folder");
+      throw InputError(ErrorCode::conflicting_fields, o.out_dir, "is not empty and has no manifest.json: not a survey folder");
     fs::create_directories(o.out_dir);
     write_file_atomic(mpath, manifest.dump(2) + "\n");
   }
@@ -225,8 +246,8 @@ std::vector<std::size_t> shard_curves(std::size_t n, std::size_t i, std::size_t 
 SurveyRunReport run_survey(const SurveySpec& spec, const SurveyRunOptions& o) {
   const auto t_start = Clock::now();
   if (o.shard_count < 1 || o.shard_index >= o.shard_count)
-    throw InputError("invalid_value", "--shard", "expected i/N with 0 <= i < N");
-  if (o.keep != "curves" && o.keep != "spectra") throw InputError("invalid_value", "--keep", "expected curves or spectra");
+    throw InputError(ErrorCode::invalid_value, "--shard", "expected i/N with 0 <= i < N");
+  if (o.keep != "curves" && o.keep != "spectra") throw InputError(ErrorCode::invalid_value, "--keep", "expected curves or spectra");
   SurveyRunReport rep;
   const std::vector<std::size_t> mine = shard_curves(spec.curve_count(), o.shard_index, o.shard_count);
   rep.curves = mine.size();
@@ -255,13 +276,14 @@ SurveyRunReport run_survey(const SurveySpec& spec, const SurveyRunOptions& o) {
   std::exception_ptr failure;
   std::atomic<bool> stop{false};
   std::vector<CurveTimes> times(workers);
+  AssetCache asset_cache;
   auto work = [&](int w) {
     for (;;) {
       if (stop.load() || (o.cancel && o.cancel->load())) return;
       const std::size_t k = next.fetch_add(1);
       if (k >= todo.size()) return;
       try {
-        run_curve(spec, survey_curve(spec, todo[k]), o, times[w]);
+        run_curve(spec, survey_curve(spec, todo[k]), o, asset_cache, times[w]);
         progress.tick();
       } catch (const Cancelled&) {
         return;
@@ -306,7 +328,7 @@ SurveyRunReport run_survey(const SurveySpec& spec, const SurveyRunOptions& o) {
 }
 
 void merge_survey(const std::vector<std::string>& dirs, const std::string& out_dir) {
-  if (dirs.empty()) throw InputError("missing_field", "survey merge", "no shard folders given");
+  if (dirs.empty()) throw InputError(ErrorCode::missing_field, "survey merge", "no shard folders given");
   json first;
   std::vector<json> manifests;
   for (const auto& d : dirs) {
@@ -314,12 +336,12 @@ void merge_survey(const std::vector<std::string>& dirs, const std::string& out_d
     try {
       m = json::parse(read_text_file(d + "/manifest.json"));
     } catch (const json::exception&) {
-      throw InputError("invalid_json", d + "/manifest.json", "is not a survey manifest");
+      throw InputError(ErrorCode::invalid_json, d + "/manifest.json", "is not a survey manifest");
     }
     if (!manifests.empty() && m.value("fingerprint", "") != manifests.front().value("fingerprint", ""))
-      throw InputError("survey_mismatch", d, "is a shard of a different survey than " + dirs.front());
+      throw InputError(ErrorCode::inconsistent, d, "is a shard of a different survey than " + dirs.front());
     if (!manifests.empty() && m.value("keep", "") != manifests.front().value("keep", ""))
-      throw InputError("survey_mismatch", d, "was run with a different --keep than " + dirs.front());
+      throw InputError(ErrorCode::inconsistent, d, "was run with a different --keep than " + dirs.front());
     manifests.push_back(m);
   }
   const SurveySpec spec = parse_survey(manifests.front().at("survey"), ".");
@@ -330,11 +352,11 @@ void merge_survey(const std::vector<std::string>& dirs, const std::string& out_d
     for (std::size_t i = 0; i < n; ++i)
       if (finished(d, i)) {
         if (!owner[i].empty() && fs::weakly_canonical(owner[i]) != fs::weakly_canonical(d))
-          throw InputError("survey_mismatch", d, "curve " + std::to_string(i) + " is also in " + owner[i]);
+          throw InputError(ErrorCode::inconsistent, d, "curve " + std::to_string(i) + " is also in " + owner[i]);
         owner[i] = d;
       }
   for (std::size_t i = 0; i < n; ++i)
-    if (owner[i].empty()) throw InputError("incomplete_survey", "survey merge", "curve " + std::to_string(i) + " is in none of the folders (a shard not finished?)");
+    if (owner[i].empty()) throw InputError(ErrorCode::inconsistent, "survey merge", "curve " + std::to_string(i) + " is in none of the folders (a shard not finished?)");
   fs::create_directories(out_dir + "/curves");
   fs::create_directories(out_dir + "/spectra");
   auto copy = [&](const std::string& from, const std::string& to) {

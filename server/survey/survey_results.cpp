@@ -89,19 +89,19 @@ void write_file_atomic(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw ComputeError("io_error", "cannot write " + tmp);
+    if (!out) throw ComputeError(ErrorCode::io_error, "cannot write " + tmp);
     out << text;
     out.flush();
-    if (!out) throw ComputeError("io_error", "cannot write " + tmp);
+    if (!out) throw ComputeError(ErrorCode::io_error, "cannot write " + tmp);
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw ComputeError("io_error", "cannot rename " + tmp + ": " + ec.message());
+  if (ec) throw ComputeError(ErrorCode::io_error, "cannot rename " + tmp + ": " + ec.message());
 }
 
 std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("file_not_found", path, "cannot open");
+  if (!in) throw InputError(ErrorCode::file_not_found, path, "cannot open");
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();

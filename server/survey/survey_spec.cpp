@@ -37,14 +37,14 @@ std::vector<double> numbers(JsonReader& r, std::uint64_t seed, std::size_t axis,
   if (how == "values") {
     const json& v = r.raw("values");
     const std::string p = r.at("values");
-    if (!v.is_array() || v.empty()) throw InputError("wrong_type", p, "expected a non-empty array of numbers");
+    if (!v.is_array() || v.empty()) throw InputError(ErrorCode::wrong_type, p, "expected a non-empty array of numbers");
     for (std::size_t i = 0; i < v.size(); ++i) out.push_back(checked_number(v[i], p + "/" + std::to_string(i), range));
     return out;
   }
   JsonReader g = r.object(how);
   const std::int64_t count = g.get_int("count", 1, static_cast<std::int64_t>(kMaxCurves));
   const double lo = g.get_number("min", range), hi = g.get_number("max", range);
-  if (hi < lo) g.fail("max", "out_of_range", "max must not be below min");
+  if (hi < lo) g.fail("max", ErrorCode::out_of_range, "max must not be below min");
   g.finish();
   for (std::int64_t i = 0; i < count; ++i) {
     if (how == "grid")
@@ -58,10 +58,10 @@ std::vector<double> numbers(JsonReader& r, std::uint64_t seed, std::size_t axis,
 std::vector<std::string> strings(JsonReader& r) {
   const json& v = r.raw("values");
   const std::string p = r.at("values");
-  if (!v.is_array() || v.empty()) throw InputError("wrong_type", p, "expected a non-empty array of strings");
+  if (!v.is_array() || v.empty()) throw InputError(ErrorCode::wrong_type, p, "expected a non-empty array of strings");
   std::vector<std::string> out;
   for (std::size_t i = 0; i < v.size(); ++i) {
-    if (!v[i].is_string()) throw InputError("wrong_type", p + "/" + std::to_string(i), "expected a string, found " + json_excerpt(v[i]));
+    if (!v[i].is_string()) throw InputError(ErrorCode::wrong_type, p + "/" + std::to_string(i), "expected a string, found " + json_excerpt(v[i]));
     out.push_back(v[i].get<std::string>());
   }
   return out;
@@ -71,7 +71,7 @@ json elements_patch(json elements) { return json{{"attitude", {{"elements", std:
 
 void require_elements(const json& base, const std::string& pointer, const std::string& parameter) {
   if (!base.contains("attitude") || !base["attitude"].is_object() || !base["attitude"].contains("elements"))
-    throw InputError("invalid_value", pointer + "/parameter",
+    throw InputError(ErrorCode::invalid_value, pointer + "/parameter",
                      "\"" + parameter + "\" varies tumbling elements, but the base scenario has no /attitude/elements");
 }
 
@@ -97,10 +97,10 @@ SurveyAxis parse_axis(JsonReader r, const json& base, std::uint64_t seed, std::s
     if (how == "values") {
       const json& v = r.raw("values");
       const std::string vp = r.at("values");
-      if (!v.is_array() || v.empty()) throw InputError("wrong_type", vp, "expected a non-empty array of [lon_deg, lat_deg] pairs");
+      if (!v.is_array() || v.empty()) throw InputError(ErrorCode::wrong_type, vp, "expected a non-empty array of [lon_deg, lat_deg] pairs");
       for (std::size_t i = 0; i < v.size(); ++i) {
         const std::string ip = vp + "/" + std::to_string(i);
-        if (!v[i].is_array() || v[i].size() != 2) throw InputError("wrong_type", ip, "expected [lon_deg, lat_deg]");
+        if (!v[i].is_array() || v[i].size() != 2) throw InputError(ErrorCode::wrong_type, ip, "expected [lon_deg, lat_deg]");
         dirs.emplace_back(checked_number(v[i][0], ip + "/0", Range::closed(-360, 360)),
                           checked_number(v[i][1], ip + "/1", Range::closed(-90, 90)));
       }
@@ -161,7 +161,7 @@ SurveyAxis parse_axis(JsonReader r, const json& base, std::uint64_t seed, std::s
   } else {  // patch
     a.columns = {"patch"};
     const json& v = r.raw("values");
-    if (!v.is_array() || v.empty()) throw InputError("wrong_type", r.at("values"), "expected a non-empty array of merge patches (objects)");
+    if (!v.is_array() || v.empty()) throw InputError(ErrorCode::wrong_type, r.at("values"), "expected a non-empty array of merge patches (objects)");
     for (std::size_t i = 0; i < v.size(); ++i) {
       require_object(v[i], r.at("values") + "/" + std::to_string(i));
       add(v[i], {std::to_string(i)});
@@ -196,10 +196,6 @@ Scenario parse_base(const json& base, const std::string& where) {
 
 }  // namespace
 
-std::uint64_t derive_curve_seed(std::uint64_t seed, std::size_t index) {
-  return splitmix64(splitmix64(seed) ^ static_cast<std::uint64_t>(index)) >> 33;
-}
-
 double survey_uniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t draw) {
   const std::uint64_t x = splitmix64(splitmix64(splitmix64(seed) ^ stream) ^ draw);
   return static_cast<double>(x >> 11) * 0x1.0p-53;
@@ -230,7 +226,7 @@ SurveySpec parse_survey(const nlohmann::json& doc, const std::string& base_dir) 
   SurveySpec s;
   s.source = doc;
   const std::string schema = r.get_string("schema");
-  if (schema != "glint.survey/1") r.fail("schema", "unsupported_schema", "expected \"glint.survey/1\", found \"" + schema + "\"");
+  if (schema != "glint.survey/1") r.fail("schema", ErrorCode::unsupported_format, "expected \"glint.survey/1\", found \"" + schema + "\"");
   s.name = r.opt_string("name").value_or("");
   s.description = r.opt_string("description").value_or("");
   const json& base = r.raw("base");
@@ -238,7 +234,7 @@ SurveySpec parse_survey(const nlohmann::json& doc, const std::string& base_dir) 
     std::filesystem::path bp(base.get<std::string>());
     if (bp.is_relative()) bp = std::filesystem::path(base_dir) / bp;
     std::ifstream in(bp, std::ios::binary);
-    if (!in) throw InputError("file_not_found", "/base", "cannot open the base scenario " + bp.string());
+    if (!in) throw InputError(ErrorCode::file_not_found, "/base", "cannot open the base scenario " + bp.string());
     std::stringstream ss;
     ss << in.rdbuf();
     s.base = parse_json_text(ss.str(), bp.string());
@@ -247,13 +243,13 @@ SurveySpec parse_survey(const nlohmann::json& doc, const std::string& base_dir) 
     s.base = base;
     parse_base(s.base, "/base");
   } else {
-    throw InputError("wrong_type", "/base", "expected a scenario object or a path to one, found " + json_excerpt(base));
+    throw InputError(ErrorCode::wrong_type, "/base", "expected a scenario object or a path to one, found " + json_excerpt(base));
   }
   s.seed = static_cast<std::uint64_t>(r.opt_int("seed", 0, (std::int64_t{1} << 53)).value_or(1));
   s.combine = r.opt_enum("combine", {"product", "zip"}).value_or("product");
   if (r.has("variations")) {
     const json& v = r.raw("variations");
-    if (!v.is_array()) throw InputError("wrong_type", "/variations", "expected an array of variations");
+    if (!v.is_array()) throw InputError(ErrorCode::wrong_type, "/variations", "expected an array of variations");
     for (std::size_t i = 0; i < v.size(); ++i) {
       const std::string p = "/variations/" + std::to_string(i);
       require_object(v[i], p);
@@ -265,24 +261,24 @@ SurveySpec parse_survey(const nlohmann::json& doc, const std::string& base_dir) 
   if (s.combine == "zip")
     for (const auto& a : s.axes)
       if (a.patches.size() != s.axes.front().patches.size())
-        throw InputError("inconsistent_lengths", a.pointer, "\"zip\" needs equally long variations: " + std::to_string(a.patches.size()) +
+        throw InputError(ErrorCode::inconsistent, a.pointer, "\"zip\" needs equally long variations: " + std::to_string(a.patches.size()) +
                                                                " values here, " + std::to_string(s.axes.front().patches.size()) + " in the first");
   double n = 1.0;
   for (const auto& a : s.axes) n *= static_cast<double>(a.patches.size());
   if (s.combine == "product" && n > static_cast<double>(kMaxCurves))
-    throw InputError("out_of_range", "/variations", "the product has more than 10,000,000 curves");
+    throw InputError(ErrorCode::out_of_range, "/variations", "the product has more than 10,000,000 curves");
   // The analysed band must be one the scenario renders.
   const Scenario base_sc = parse_scenario(s.base);
   if (s.analysis.band.empty()) s.analysis.band = base_sc.render.bands.front();
   bool band_ok = false;
   for (const auto& b : base_sc.render.bands) band_ok = band_ok || b == s.analysis.band;
-  if (!band_ok) throw InputError("invalid_value", "/analysis/band", "band \"" + s.analysis.band + "\" is not rendered by the base scenario");
+  if (!band_ok) throw InputError(ErrorCode::invalid_value, "/analysis/band", "band \"" + s.analysis.band + "\" is not rendered by the base scenario");
   return s;
 }
 
 SurveySpec load_survey_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("file_not_found", path, "cannot open the survey file");
+  if (!in) throw InputError(ErrorCode::file_not_found, path, "cannot open the survey file");
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string dir = std::filesystem::path(path).parent_path().string();
@@ -292,7 +288,7 @@ SurveySpec load_survey_file(const std::string& path) {
 SurveyCurve survey_curve(const SurveySpec& s, std::size_t index) {
   SurveyCurve c;
   c.index = index;
-  c.seed = derive_curve_seed(s.seed, index);
+  c.seed = s.seed;
   c.scenario = s.base;
   // Product: the last variation varies fastest.
   std::size_t rest = index;

@@ -1,8 +1,9 @@
 #pragma once
 // A survey (`glint.survey/1`, docs/surveys.md, assets/schema/survey-1.schema.json): a base
 // scenario and variations, each variation a list of values that become JSON merge patches
-// (RFC 7386) of the base scenario. Curves are the product (or zip) of the variations; curve i
-// gets render seed derive_curve_seed(survey seed, i). Everything here is a pure function of
+// (RFC 7386) of the base scenario. Curves are the product (or zip) of the variations; every
+// curve renders with the survey seed and its own curve index in the sampling key, so its noise
+// is a pure function of (seed, curve index). Everything here is a pure function of
 // the document, so every shard of a survey sees the same curves.
 #include <nlohmann/json.hpp>
 
@@ -44,7 +45,7 @@ struct SurveySpec {
 struct SurveyCurve {
   std::size_t index = 0;
   std::uint64_t seed = 0;
-  nlohmann::json scenario;                  ///< base + patches, with render.seed set
+  nlohmann::json scenario;                  ///< base + patches, with render.seed = the survey seed
   std::vector<std::string> columns, cells;  ///< the varied parameters for survey.csv
 };
 
@@ -56,8 +57,6 @@ SurveySpec parse_survey(const nlohmann::json& document, const std::string& base_
 SurveySpec load_survey_file(const std::string& path);
 /// Curve `index` < curve_count().
 SurveyCurve survey_curve(const SurveySpec& spec, std::size_t index);
-/// Render seed of curve `index`: SplitMix64 of (seed, index), in [0, 2^31).
-std::uint64_t derive_curve_seed(std::uint64_t survey_seed, std::size_t index);
 /// Uniform [0, 1) from (seed, stream, draw): counter-based, so any draw is reproducible alone.
 double survey_uniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t draw);
 /// Point i of an N-point Fibonacci lattice on the sphere: (ra_deg in [0, 360), dec_deg).
