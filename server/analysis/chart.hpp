@@ -25,7 +25,7 @@ void draw_points(Chart& c, const std::vector<double>& x, const std::vector<doubl
 void draw_vmarker(Chart& c, double x, cv::Scalar colour, const std::string& label);
 /// Bars with category labels under them (rotated text is not available: labels are short).
 void draw_bars(Chart& c, const std::vector<std::string>& labels, const std::vector<double>& values, cv::Scalar colour);
-/// PNG; ComputeError("io_error") if it cannot be written.
+/// PNG; ComputeError(ErrorCode::io_error) if it cannot be written.
 void write_png(const cv::Mat& image, const std::string& path);
 
 }  // namespace glint::analysis
