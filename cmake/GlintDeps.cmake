@@ -16,6 +16,7 @@ find_package(ZLIB REQUIRED)                        # PNG compression settings (r
 # poppler, HDF5 ...) into every start-up, so images are written through OpenEXR and libpng.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)  # time scales, frames (dynamics, PRIVATE)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)    # FFT power spectra (server/analysis, PRIVATE)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)  # headless OpenGL, raster engine (renderer/raster, PRIVATE)
 
 # ---- Dependencies of features that are still to land: find them here and link them PRIVATE
