@@ -23,5 +23,6 @@ Command add_models_command(CLI::App& app, const GlobalOptions& global);
 Command add_geometry_command(CLI::App& app, const GlobalOptions& global);
 Command add_attitude_command(CLI::App& app, const GlobalOptions& global);
 Command add_render_command(CLI::App& app, const GlobalOptions& global);
+Command add_serve_command(CLI::App& app, const GlobalOptions& global);  ///< server/service/cmd_serve.cpp
 
 }  // namespace glint::cli

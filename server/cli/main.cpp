@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
       cli::add_models_command(app, global),
       cli::add_plot_command(app, global),
       cli::add_render_command(app, global),
+      cli::add_serve_command(app, global),
       cli::add_simulate_command(app, global),
       cli::add_validate_command(app, global),
   };

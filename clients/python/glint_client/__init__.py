@@ -1,0 +1,5 @@
+"""Client for the Glint HTTP API (``glint serve``)."""
+from .client import GlintClient, GlintError, rows_to_arrays
+from .dask_runner import run_survey, run_scenario_local
+
+__all__ = ["GlintClient", "GlintError", "rows_to_arrays", "run_survey", "run_scenario_local"]

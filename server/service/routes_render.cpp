@@ -1,0 +1,236 @@
+// POST /v1/render: one frame, as `glint render` — either {"scenario": {...}, "epoch_utc"?} (the
+// view the light-curve pipeline renders at that epoch) or {"model", "sun_dir_body",
+// "obs_dir_body", ...} (body-frame directions). Answers JSON (per-band intensity, 1σ, and the
+// magnitude when "range_m" is given or the scenario fixes it), or the image with
+// Accept: image/png | image/x-exr.
+#include <Eigen/Geometry>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "dynamics/util/json_reader.hpp"
+#include "renderer/film/image_io.hpp"
+#include "renderer/integrator/render_engine.hpp"
+#include "renderer/material/material.hpp"
+#include "renderer/photometry/magnitude.hpp"
+#include "server/cli/render_model.hpp"
+#include "server/pipeline/scenario_objects.hpp"
+#include "server/output/lightcurve_row.hpp"
+#include "server/pipeline/simulation.hpp"
+#include "server/scenario/scenario_check.hpp"
+#include "server/service/api_error.hpp"
+#include "server/service/request_checks.hpp"
+#include "server/service/service_context.hpp"
+#include "server/service/work_budget.hpp"
+
+namespace glint::service {
+
+namespace {
+
+using nlohmann::json;
+
+enum class Answer { json, png, exr };
+
+Answer answer_of(const http::HttpRequest& req) {
+  const std::string a = req.header("accept");
+  if (a.find("image/png") != std::string::npos) return Answer::png;
+  if (a.find("image/x-exr") != std::string::npos) return Answer::exr;
+  return Answer::json;
+}
+
+Eigen::Vector3d direction(JsonReader& r, const std::string& key) {
+  const auto v = r.get_numbers(key, 3);
+  const Eigen::Vector3d d(v[0], v[1], v[2]);
+  if (!std::isfinite(d.norm()) || d.norm() == 0.0) r.fail(key, "invalid_value", "expected a non-zero finite direction");
+  return d.normalized();
+}
+
+struct Rendered {
+  render::RenderSettings settings;
+  render::RenderResult result;
+  render::FrameImages images;
+  std::string model;
+  Eigen::Vector3d sun, obs;
+  std::optional<double> range_m;
+  std::optional<server::LightCurveRow> row;  ///< scenario mode, JSON answer
+  json extra = json::object();
+};
+
+Rendered render_model_view(ServiceContext& ctx, const json& body, bool with_images) {
+  JsonReader r(body, "");
+  Rendered out;
+  out.model = r.get_string("model");
+  check_name(out.model, "/model");
+  out.sun = direction(r, "sun_dir_body");
+  out.obs = direction(r, "obs_dir_body");
+  if (out.sun.cross(out.obs).norm() < 1e-9)
+    r.fail("obs_dir_body", "invalid_value",
+           "is parallel to sun_dir_body (phase angle 0° or 180°): the phase plane is undefined; tilt one direction slightly");
+  render::RenderSettings s;
+  s.spp = 16;
+  s.bands = r.has("bands") ? r.get_strings("bands", 1) : std::vector<std::string>{"V"};
+  if (auto v = r.opt_int("spp", 1, 1 << 20)) s.spp = static_cast<int>(*v);
+  if (auto v = r.opt_number("target_noise", Range::non_negative())) s.target_rel_noise = *v;
+  if (auto v = r.opt_int("max_spp", 1, 1 << 20)) s.max_spp = static_cast<int>(*v);
+  if (auto v = r.opt_int("max_depth", 1, 64)) s.max_depth = static_cast<int>(*v);
+  if (auto v = r.opt_int("resolution", 1, 1 << 14)) s.resolution = static_cast<int>(*v);
+  if (auto v = r.opt_int("seed", 0, std::numeric_limits<std::int64_t>::max())) s.seed = static_cast<std::uint64_t>(*v);
+  out.range_m = r.opt_number("range_m", Range::positive());
+  std::string articulation;
+  if (auto a = r.opt_object("articulation")) {
+    for (const auto& [joint, deg] : body.at("articulation").items()) {
+      check_name(joint, "/articulation");
+      const double v = a->get_number(joint);
+      articulation += (articulation.empty() ? "" : ",") + joint + "=" + std::to_string(v);
+    }
+    a->finish();
+  }
+  r.finish();
+  render::validate_render_settings(s);
+  const double pixels = static_cast<double>(s.resolution) * s.resolution;
+  check_work_budget(pixels * (s.target_rel_noise > 0 ? s.max_spp : s.spp), ctx.config.max_render_samples,
+                    "this render", "--max-render-samples");
+  cli::GlobalOptions g;
+  g.assets_dir = ctx.config.assets_dir;
+  const render::MaterialLibrary materials = render::MaterialLibrary::load_directory(ctx.config.assets_dir + "/materials");
+  const cli::RenderModel rm = [&] {
+    try {
+      return cli::load_render_model(g, out.model, articulation, out.sun);
+    } catch (const InputError& e) {  // the CLI names its flags; over HTTP the fields
+      throw InputError(e.code(), e.where() == "--model" ? "/model" : e.where() == "--articulation" ? "/articulation" : e.where(),
+                       e.message());
+    }
+  }();
+  out.settings = s;
+  const auto engine = render::make_path_tracer(rm.model, materials, s);
+  render::ViewGeometry view{out.sun, out.obs, std::nullopt};
+  out.result = engine->render(rm.pose, view, 0, with_images ? &out.images : nullptr);
+  return out;
+}
+
+Rendered render_scenario_view(ServiceContext& ctx, const json& body, bool with_images) {
+  JsonReader r(body, "");
+  const json& doc = r.raw("scenario");
+  refuse_file_references(doc);
+  server::Scenario sc = [&] {
+    try {
+      return server::parse_scenario(doc);
+    } catch (const InputError& e) {
+      throw InputError(e.code(), "/scenario" + e.where(), e.message());
+    }
+  }();
+  if (auto epoch = r.opt_string("epoch_utc")) {
+    sc.time.start = parse_iso8601_utc(*epoch, "/epoch_utc");
+    sc.time.offsets_s = {0.0};
+  } else {
+    sc.time.offsets_s.resize(1);
+  }
+  r.finish();
+  server::check_scenario_references(sc, ctx.config.assets_dir);
+  check_work_budget(static_cast<double>(sc.render.resolution) * sc.render.resolution *
+                        (sc.render.target_rel_noise > 0 ? sc.render.max_spp : sc.render.spp),
+                    ctx.config.max_render_samples, "this render", "--max-render-samples");
+  server::Simulation sim(sc, server::SimulationOptions{ctx.config.assets_dir, 0});
+  Rendered out;
+  out.settings = server::render_settings(sc.render);
+  out.model = sc.object.model;
+  out.extra["epoch_utc"] = format_iso8601_utc(sc.time.start);
+  if (with_images) {
+    server::Simulation::Frame f = sim.render_frame(0, &out.images);
+    out.result = f.result;
+    out.sun = f.sun_dir_body;
+    out.obs = f.obs_dir_body;
+    return out;
+  }
+  // JSON: the row the light curve computes at this epoch (geometry, shadow, magnitudes).
+  out.row = sim.compute_row(0);
+  out.sun = Eigen::Vector3d(out.row->sun_dir_body[0], out.row->sun_dir_body[1], out.row->sun_dir_body[2]);
+  out.obs = Eigen::Vector3d(out.row->obs_dir_body[0], out.row->obs_dir_body[1], out.row->obs_dir_body[2]);
+  out.extra["range_m"] = out.row->range_m;
+  out.extra["flags"] = server::format_flags(out.row->flags);
+  return out;
+}
+
+json summary(ServiceContext& ctx, const Rendered& x) {
+  json out = x.extra;
+  out["engine"] = "pathtrace";
+  out["model"] = x.model;
+  out["phase_angle_deg"] = std::acos(std::clamp(x.sun.dot(x.obs), -1.0, 1.0)) * 180.0 / M_PI;
+  out["sun_dir_body"] = {x.sun.x(), x.sun.y(), x.sun.z()};
+  out["obs_dir_body"] = {x.obs.x(), x.obs.y(), x.obs.z()};
+  const auto bands = render::load_bands(ctx.config.assets_dir);
+  json bj = json::object();
+  for (std::size_t b = 0; b < x.settings.bands.size(); ++b) {
+    json e;
+    if (x.row) {  // the light-curve row: magnitudes as `glint simulate` writes them
+      const server::BandSample& bs = x.row->bands[b];
+      auto opt = [](const std::optional<double>& v) { return v ? json(*v) : json(); };
+      e = {{"intensity_m2", opt(bs.intensity_m2)}, {"intensity_sigma_m2", opt(bs.intensity_sigma_m2)},
+           {"mag", opt(bs.mag)}, {"mag_sigma", opt(bs.mag_sigma)}};
+    } else {
+      e = {{"intensity_m2", x.result.bands[b].intensity_m2},
+           {"intensity_sigma_m2", x.result.bands[b].sigma_m2},
+           {"samples", x.result.bands[b].samples}};
+    }
+    if (x.range_m && !x.row) {
+      render::PhotometryInput in;
+      in.intensity_m2 = x.result.bands[b].intensity_m2;
+      in.intensity_sigma_m2 = x.result.bands[b].sigma_m2;
+      in.range_m = *x.range_m;
+      const auto m = render::apparent_magnitude(render::find_band(bands, x.settings.bands[b]), in);
+      e["mag"] = m ? json(m->mag) : json();
+      e["mag_sigma"] = m ? json(m->sigma_mag) : json();
+    }
+    bj[x.settings.bands[b]] = e;
+  }
+  out["bands"] = bj;
+  if (!x.row) {
+    out["render_s"] = x.result.render_s;
+    out["spp"] = x.result.spp;
+    out["width"] = x.result.width;
+    out["height"] = x.result.height;
+    out["frame_area_m2"] = x.result.frame_area_m2;
+    out["rays"] = x.result.rays;
+  }
+  out["seed"] = x.settings.seed;
+  return out;
+}
+
+// The image codecs write files: encode into the data directory's tmp/ and read it back.
+http::HttpResponse image_response(ServiceContext& ctx, const Rendered& x, Answer a) {
+  const std::string base = ctx.config.data_dir + "/tmp/render-" + new_job_id();
+  const std::string path = base + (a == Answer::png ? ".png" : ".exr");
+  std::vector<std::string> written;
+  http::HttpResponse res;
+  try {
+    written = render::write_frame(path, x.images, {});
+    res.content_type = a == Answer::png ? "image/png" : "image/x-exr";
+    res.body = read_whole_file(written.at(0), "the encoded image");
+    if (written.size() > 1) res.headers.emplace_back("X-Glint-Band", x.settings.bands.front());
+  } catch (...) {
+    for (const auto& f : written) std::filesystem::remove(f);
+    throw;
+  }
+  for (const auto& f : written) std::filesystem::remove(f);
+  return res;
+}
+
+}  // namespace
+
+void add_render_routes(Router& r, ServiceContext& ctx) {
+  r.add("POST", "/v1/render", [&ctx](const http::HttpRequest& req, const PathParams&) {
+    const json body = parse_body(req.body);
+    if (!body.is_object()) throw ApiError(400, "invalid_type", "expected a JSON object", "");
+    const Answer a = answer_of(req);
+    AdmissionGate::Ticket ticket = enter_gate(ctx);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Rendered x = body.contains("scenario") ? render_scenario_view(ctx, body, a != Answer::json)
+                                                 : render_model_view(ctx, body, a != Answer::json);
+    ctx.metrics.observe_compute("render", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (a == Answer::json) return json_response(200, summary(ctx, x));
+    return image_response(ctx, x, a);
+  });
+}
+
+}  // namespace glint::service
