@@ -56,11 +56,12 @@ struct BodyReader : std::enable_shared_from_this<BodyReader> {
   std::size_t limit;
   HttpHandler* handler;
   concurrency::streams::container_buffer<std::string> buffer;
+  std::size_t total = 0;  ///< bytes read (the buffer's string may be longer: it pre-allocates)
 
   void next() {
     auto self = shared_from_this();
     // Ask for one byte past the limit so a body of exactly the limit is accepted.
-    const std::size_t want = std::min<std::size_t>(64 * 1024, limit + 1 - buffer.collection().size());
+    const std::size_t want = std::min<std::size_t>(64 * 1024, limit + 1 - total);
     req.body().read(buffer, want).then([self](pplx::task<std::size_t> t) {
       std::size_t n = 0;
       try {
@@ -68,18 +69,19 @@ struct BodyReader : std::enable_shared_from_this<BodyReader> {
       } catch (...) {
         return;  // connection dropped mid-body: no one to answer
       }
-      if (buffer_size(*self) > self->limit) {
+      self->total += n;
+      if (self->total > self->limit) {
         self->converted.body_too_large = true;
         self->finish();
       } else if (n == 0) {
         self->converted.body = std::move(self->buffer.collection());
+        self->converted.body.resize(self->total);
         self->finish();
       } else {
         self->next();
       }
     });
   }
-  static std::size_t buffer_size(const BodyReader& r) { return r.buffer.collection().size(); }
   void finish() {
     HttpResponse res;
     try {
