@@ -33,6 +33,19 @@ else
   echo "install-deps: Debian packages present"
 fi
 
+# The Python client's test environment (clients/python/run_tests.sh, run by CTest): a small
+# venv, rebuilt only when its requirements change (the stamp is a copy of the file).
+CLIENT_VENV="$here/.venv-client"
+CLIENT_REQ="$here/clients/python/requirements-test.txt"
+if [ ! -x "$CLIENT_VENV/bin/python" ] || ! cmp -s "$CLIENT_REQ" "$CLIENT_VENV/.req-stamp"; then
+  echo "install-deps: preparing the client test venv in .venv-client"
+  python3 -m venv "$CLIENT_VENV"
+  "$CLIENT_VENV/bin/pip" install -q --disable-pip-version-check -r "$CLIENT_REQ"
+  cp "$CLIENT_REQ" "$CLIENT_VENV/.req-stamp"
+else
+  echo "install-deps: client test venv present"
+fi
+
 # Python tools that regenerate reference fixtures (tests read the committed fixtures and do
 # not need them): only with --reference, kept in a project-local venv.
 VENV="$here/.venv"

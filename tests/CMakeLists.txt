@@ -21,6 +21,12 @@ endfunction()
 glint_add_test_binary(test_dynamics dynamics glint_dynamics)
 glint_add_test_binary(test_renderer renderer glint_renderer)
 glint_add_test_binary(test_server server glint_server)
+glint_add_test_binary(test_service service glint_service)
+
+# The Python client's tests (clients/python/tests) start real servers on loopback; they run in
+# the venv scripts/install-deps.sh creates (.venv-client).
+add_test(NAME python_client COMMAND bash ${CMAKE_SOURCE_DIR}/clients/python/run_tests.sh $<TARGET_FILE:glint> ${CMAKE_SOURCE_DIR})
+set_tests_properties(python_client PROPERTIES TIMEOUT 1200)
 
 # End-to-end tests of the CLI: shell scripts run against the built `glint`.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)

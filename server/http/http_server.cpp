@@ -140,7 +140,10 @@ void HttpServer::start() {
   cfg.set_timeout(std::chrono::seconds(impl_->options.timeout_s));
   try {
     impl_->listener = std::make_unique<lis::http_listener>(web::uri(url()), cfg);
-    impl_->listener->support([impl = impl_.get()](wh::http_request req) { impl->on_request(std::move(req)); });
+    auto handler = [impl = impl_.get()](wh::http_request req) { impl->on_request(std::move(req)); };
+    impl_->listener->support(handler);
+    // cpprestsdk answers OPTIONS itself unless a handler is named for it (CORS is the service's call).
+    impl_->listener->support(wh::methods::OPTIONS, handler);
     impl_->listener->open().wait();
   } catch (const std::exception& e) {
     impl_->listener.reset();

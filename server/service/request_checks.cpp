@@ -68,7 +68,7 @@ void walk(const nlohmann::json& j, const std::string& where) {
 }
 }  // namespace
 
-void refuse_file_references(const nlohmann::json& doc) { walk(doc, ""); }
+void refuse_file_references(const nlohmann::json& doc, const std::string& base_pointer) { walk(doc, base_pointer); }
 
 nlohmann::json parse_body(const std::string& body) {
   if (body.empty()) throw ApiError(400, "missing_body", "expected a JSON document in the request body", "");

@@ -17,7 +17,7 @@ std::string new_job_id();
 void check_name(const std::string& name, const std::string& field);
 /// ApiError 400 "file_reference_refused" naming the JSON pointer of the first key that names a
 /// file ("file", "path", "mesh", "*_file", "*_path", "tle_file") anywhere in `doc`.
-void refuse_file_references(const nlohmann::json& doc);
+void refuse_file_references(const nlohmann::json& doc, const std::string& base_pointer = "");
 /// Parses a request body as JSON (ApiError 400 invalid_json, as the CLI words it).
 nlohmann::json parse_body(const std::string& body);
 

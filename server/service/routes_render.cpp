@@ -112,7 +112,7 @@ Rendered render_model_view(ServiceContext& ctx, const json& body, bool with_imag
 Rendered render_scenario_view(ServiceContext& ctx, const json& body, bool with_images) {
   JsonReader r(body, "");
   const json& doc = r.raw("scenario");
-  refuse_file_references(doc);
+  refuse_file_references(doc, "/scenario");
   server::Scenario sc = [&] {
     try {
       return server::parse_scenario(doc);
