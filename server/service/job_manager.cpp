@@ -85,7 +85,7 @@ JobRecord JobManager::cancel(const std::string& id) {
     final_cv_.notify_all();
   } else if (auto it = live_.find(id); it != live_.end()) {
     it->second->user_cancelled = true;
-    it->second->cancel = true;  // the worker records "cancelled" once the epoch in hand is done
+    it->second->control.cancel();  // the worker records "cancelled" once the epochs in hand are done
   }
   return *store_.get(id);
 }
@@ -180,7 +180,7 @@ void JobManager::run_one(const std::string& id) {
                                         : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) /
                                                           std::max(1, config_.workers));
     o.timeout_s = config_.job_timeout_s;
-    o.cancel = &live->cancel;
+    o.control = &live->control;
     auto last_write = std::make_shared<std::atomic<double>>(t0);
     auto write_mu = std::make_shared<std::mutex>();
     o.progress = [this, id, live, last_write, write_mu](std::uint64_t done, std::uint64_t) {
@@ -200,7 +200,7 @@ void JobManager::run_one(const std::string& id) {
     fs::remove_all(result_dir(id));
     fs::rename(tmp, result_dir(id));  // the whole result appears at once
     final_state = JobState::done;
-  } catch (const JobCancelled&) {
+  } catch (const server::RunCancelled&) {
     if (live->user_cancelled) {
       final_state = JobState::cancelled;
     } else {
@@ -295,7 +295,7 @@ void JobManager::shutdown(double grace_s) {
     // Running jobs may finish within the grace period; then they are stopped between epochs.
     std::unique_lock<std::mutex> lk(mu_);
     final_cv_.wait_for(lk, std::chrono::duration<double>(grace_s), [&] { return live_.empty(); });
-    for (auto& [id, l] : live_) l->cancel = true;
+    for (auto& [id, l] : live_) l->control.cancel();
   }
   for (auto& t : workers_) t.join();
   workers_.clear();

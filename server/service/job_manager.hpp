@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "server/pipeline/run_control.hpp"
 #include "server/service/job_store.hpp"
 #include "server/service/metrics.hpp"
 #include "server/service/service_config.hpp"
@@ -52,7 +53,7 @@ class JobManager {
 
  private:
   struct Live {
-    std::atomic<bool> cancel{false};
+    server::RunControl control;  ///< the job manager cancels through it (user or shutdown)
     std::atomic<bool> user_cancelled{false};
     std::atomic<std::uint64_t> done{0}, total{0};
     double started_steady_s = 0;

@@ -1,36 +1,35 @@
 #pragma once
-// Runs one light-curve job: the same Simulation, ordered workers and LightCurveWriter as
-// `glint simulate`, with a cancellation flag and a progress callback checked between epochs.
-// (When the pipeline's RunControl lands, this becomes a call to run_curve with a RunControl.)
-#include <atomic>
+// Runs one light-curve job through the CLI's own run_simulation (same pipeline, same files:
+// lightcurve.csv, .json, .png, frames/), steered by a RunControl: cancellation between epochs,
+// progress after each row, and the server's time limit (an observer that cancels past it).
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <string>
 
+#include "server/pipeline/run_control.hpp"
 #include "server/scenario/scenario.hpp"
 
 namespace glint::service {
 
-/// Thrown out of run_lightcurve_job when `cancel` was set; the output folder is left partial.
-struct JobCancelled : std::runtime_error {
-  JobCancelled() : std::runtime_error("cancelled") {}
-};
-/// Thrown when the job ran past its time limit.
+/// The job ran past the server's time limit (it was cancelled for that reason).
 struct JobTimedOut : std::runtime_error {
   explicit JobTimedOut(double limit_s)
-      : std::runtime_error("the job ran longer than the server's limit of " + std::to_string(limit_s) + " s (--job-timeout)") {}
+      : std::runtime_error("the job ran longer than this server's limit of " + std::to_string(limit_s) +
+                           " s (--job-timeout-s)") {}
 };
 
 struct JobRunOptions {
   std::string assets_dir;
-  std::string out_dir;       ///< created; lightcurve.csv, .json, .png and frames/ written there
+  std::string out_dir;       ///< created; the result files are written there
   int threads = 1;
   double timeout_s = 3600;
-  const std::atomic<bool>* cancel = nullptr;
-  std::function<void(std::uint64_t done, std::uint64_t total)> progress;  ///< from worker threads
+  server::RunControl* control = nullptr;  ///< required: the job manager cancels through it
+  std::function<void(std::uint64_t done, std::uint64_t total)> progress;
 };
 
+/// Throws server::RunCancelled when cancelled, JobTimedOut past the limit, InputError /
+/// ComputeError as the CLI would.
 void run_lightcurve_job(const server::Scenario& scenario, const JobRunOptions& options);
 
 }  // namespace glint::service

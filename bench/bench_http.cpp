@@ -1,0 +1,204 @@
+// HTTP service benchmark: small renders (GOES 8, 64×64, 16 samples per pixel) through
+// `glint serve`'s server on loopback at concurrency 1 and 8 — requests/s, p50 and p99 latency,
+// the overhead per request against calling the same route code in-process and against the bare
+// render — and a ~1-second light-curve job submitted over HTTP (?wait=true) against
+// run_simulation on the same scenario. Resident memory before and at the peak under load.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "renderer/integrator/render_engine.hpp"
+#include "renderer/material/material.hpp"
+#include "server/cli/render_model.hpp"
+#include "server/http/http_server.hpp"
+#include "server/pipeline/run_simulation.hpp"
+#include "server/service/glint_service.hpp"
+
+using namespace glint;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+const char* kRender =
+    R"({"model":"goes8","sun_dir_body":[1,0,0],"obs_dir_body":[0.8,0.6,0],"resolution":64,"spp":16})";
+
+long rss_kib() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return 0;
+}
+
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// One blocking HTTP/1.1 request on a fresh loopback connection (what a simple client does).
+int http_post(int port, const std::string& path, const std::string& body, std::string* response_body = nullptr) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    close(fd);
+    return -1;
+  }
+  const std::string req = "POST " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+                          "Connection: close\r\nContent-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+  for (std::size_t sent = 0; sent < req.size();) {
+    const ssize_t n = send(fd, req.data() + sent, req.size() - sent, 0);
+    if (n <= 0) break;
+    sent += static_cast<std::size_t>(n);
+  }
+  std::string resp;
+  char buf[65536];
+  for (ssize_t n; (n = recv(fd, buf, sizeof buf, 0)) > 0;) resp.append(buf, static_cast<std::size_t>(n));
+  close(fd);
+  if (resp.size() < 12) return -1;
+  if (response_body) {
+    const auto p = resp.find("\r\n\r\n");
+    *response_body = p == std::string::npos ? std::string() : resp.substr(p + 4);
+  }
+  return std::stoi(resp.substr(9, 3));
+}
+
+struct Stats {
+  double rps = 0, p50 = 0, p99 = 0;
+  int non200 = 0;
+};
+
+Stats measure(int concurrency, int requests, const std::function<int()>& one) {
+  std::vector<double> lat(static_cast<std::size_t>(requests));
+  std::atomic<int> next{0}, bad{0};
+  const auto t0 = Clock::now();
+  std::vector<std::thread> pool;
+  for (int c = 0; c < concurrency; ++c)
+    pool.emplace_back([&] {
+      for (int i; (i = next.fetch_add(1)) < requests;) {
+        const auto t = Clock::now();
+        if (one() != 200) ++bad;
+        lat[static_cast<std::size_t>(i)] = ms_since(t);
+      }
+    });
+  for (auto& t : pool) t.join();
+  const double wall_s = ms_since(t0) / 1000.0;
+  std::sort(lat.begin(), lat.end());
+  return {requests / wall_s, lat[lat.size() / 2], lat[std::min(lat.size() - 1, lat.size() * 99 / 100)], bad.load()};
+}
+
+void print(const char* label, const Stats& s) {
+  std::printf("  %-38s %7.1f req/s   p50 %7.2f ms   p99 %7.2f ms%s\n", label, s.rps, s.p50, s.p99,
+              s.non200 ? ("   (" + std::to_string(s.non200) + " not 200)").c_str() : "");
+}
+
+}  // namespace
+
+int main() {
+  const std::string assets = GLINT_ASSETS_DIR;
+  const auto data = std::filesystem::temp_directory_path() / "glint_bench_http";
+  std::filesystem::remove_all(data);
+  service::ServiceConfig cfg;
+  cfg.data_dir = data.string();
+  cfg.assets_dir = assets;
+  cfg.render_slots = 8;  // the benchmark's concurrency: measure overhead, not admission
+  cfg.render_queue = 16;
+  cfg.workers = 1;
+  const int port = 18000 + static_cast<int>(getpid() % 2000);
+  cfg.port = port;
+  service::GlintService svc(cfg);
+  svc.start();
+  http::HttpServerOptions ho;
+  ho.port = port;
+  ho.threads = 48;
+  http::HttpServer server(ho, [&svc](const http::HttpRequest& r) { return svc.handle(r); });
+  server.start();
+  const long rss0 = rss_kib();
+
+  // The bare work of one render request: load model and materials, build the engine, render.
+  auto bare = [&] {
+    cli::GlobalOptions g;
+    g.assets_dir = assets;
+    const auto materials = render::MaterialLibrary::load_directory(assets + "/materials");
+    const Eigen::Vector3d sun(1, 0, 0), obs(0.8, 0.6, 0);
+    const auto rm = cli::load_render_model(g, "goes8", "", sun);
+    render::RenderSettings s;
+    s.spp = 16;
+    s.resolution = 64;
+    const auto engine = render::make_path_tracer(rm.model, materials, s);
+    engine->render(rm.pose, render::ViewGeometry{sun, obs, std::nullopt}, {}, nullptr);
+    return 200;
+  };
+  http::HttpRequest req;
+  req.method = "POST";
+  req.path = "/v1/render";
+  req.body = kRender;
+  auto in_process = [&] { return svc.handle(req).status; };
+  auto over_http = [&] { return http_post(port, "/v1/render", kRender); };
+  for (int i = 0; i < 5; ++i) over_http();  // warm caches and the thread pool
+
+  const int n = 200;
+  std::printf("renders: GOES 8, 64x64, 16 spp, %u hardware threads, %d requests each\n",
+              std::thread::hardware_concurrency(), n);
+  const Stats b1 = measure(1, n, bare), p1 = measure(1, n, in_process), h1 = measure(1, n, over_http);
+  print("bare render work, concurrency 1", b1);
+  print("route in-process (handle()), conc. 1", p1);
+  print("HTTP loopback, concurrency 1", h1);
+  std::atomic<long> peak{rss0};
+  std::atomic<bool> sampling{true};
+  std::thread sampler([&] {
+    while (sampling) {
+      peak = std::max(peak.load(), rss_kib());
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  });
+  const Stats b8 = measure(8, n, bare), h8 = measure(8, n, over_http);
+  sampling = false;
+  sampler.join();
+  print("bare render work, concurrency 8", b8);
+  print("HTTP loopback, concurrency 8", h8);
+  std::printf("  overhead per request (p50, conc. 1): HTTP vs bare %.2f ms, HTTP vs in-process %.2f ms (goal <= 2 ms)\n",
+              h1.p50 - b1.p50, h1.p50 - p1.p50);
+  std::printf("  throughput at concurrency 8: HTTP %.1f%% of bare\n", 100.0 * h8.rps / b8.rps);
+  std::printf("  resident memory: %.0f MiB at start, %.0f MiB peak under load\n", rss0 / 1024.0, peak.load() / 1024.0);
+
+  // A ~1-second light-curve job: the demo shortened; direct run_simulation vs POST ?wait=true.
+  nlohmann::json scen = nlohmann::json::parse(std::ifstream(assets + "/scenarios/demo.json"));
+  scen["time"] = {{"start_utc", "2005-04-20T05:00:00Z"}, {"duration_s", 1200}, {"cadence_s", 5}};
+  const server::Scenario sc = server::parse_scenario(scen);
+  std::vector<double> direct, via;
+  for (int rep = 0; rep < 3; ++rep) {
+    server::RunOptions ro;
+    ro.out_dir = (data / "direct").string();
+    ro.progress = Progress::Mode::quiet;
+    ro.threads = static_cast<int>(std::thread::hardware_concurrency());
+    auto t = Clock::now();
+    server::run_simulation(sc, assets, ro);
+    direct.push_back(ms_since(t) / 1000.0);
+    t = Clock::now();
+    std::string body;
+    const int st = http_post(port, "/v1/lightcurves?wait=true", scen.dump(), &body);
+    via.push_back(ms_since(t) / 1000.0);
+    if (st != 200) std::printf("  job answered %d: %s\n", st, body.substr(0, 300).c_str());
+  }
+  std::sort(direct.begin(), direct.end());
+  std::sort(via.begin(), via.end());
+  std::printf("light-curve job (demo, 241 epochs), median of 3: run_simulation %.3f s, HTTP ?wait=true %.3f s -> "
+              "overhead %+.1f%% (goal <= 5%%)\n",
+              direct[1], via[1], 100.0 * (via[1] - direct[1]) / direct[1]);
+  server.stop();
+  svc.shutdown(0);
+  std::filesystem::remove_all(data);
+}
