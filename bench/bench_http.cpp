@@ -127,17 +127,18 @@ int main() {
   server.start();
   const long rss0 = rss_kib();
 
-  // The bare work of one render request: load model and materials, build the engine, render.
+  // The pipeline called directly: the same engine render on a prepared model (the service keeps
+  // prepared views of recent requests, so a repeated render costs the same there).
+  cli::GlobalOptions g;
+  g.assets_dir = assets;
+  const auto materials = render::MaterialLibrary::load_directory(assets + "/materials");
+  const Eigen::Vector3d sun(1, 0, 0), obs = Eigen::Vector3d(0.8, 0.6, 0).normalized();
+  const auto rm = cli::load_render_model(g, "goes8", "", sun);
+  render::RenderSettings rs;
+  rs.spp = 16;
+  rs.resolution = 64;
+  const auto engine = render::make_path_tracer(rm.model, materials, rs);
   auto bare = [&] {
-    cli::GlobalOptions g;
-    g.assets_dir = assets;
-    const auto materials = render::MaterialLibrary::load_directory(assets + "/materials");
-    const Eigen::Vector3d sun(1, 0, 0), obs(0.8, 0.6, 0);
-    const auto rm = cli::load_render_model(g, "goes8", "", sun);
-    render::RenderSettings s;
-    s.spp = 16;
-    s.resolution = 64;
-    const auto engine = render::make_path_tracer(rm.model, materials, s);
     engine->render(rm.pose, render::ViewGeometry{sun, obs, std::nullopt}, {}, nullptr);
     return 200;
   };
@@ -149,11 +150,33 @@ int main() {
   auto over_http = [&] { return http_post(port, "/v1/render", kRender); };
   for (int i = 0; i < 5; ++i) over_http();  // warm caches and the thread pool
 
-  const int n = 200;
-  std::printf("renders: GOES 8, 64x64, 16 spp, %u hardware threads, %d requests each\n",
-              std::thread::hardware_concurrency(), n);
-  const Stats b1 = measure(1, n, bare), p1 = measure(1, n, in_process), h1 = measure(1, n, over_http);
-  print("bare render work, concurrency 1", b1);
+  // The machine is shared: the three ways are interleaved in rounds and the medians of the
+  // rounds' figures reported, so a load swing hits all three alike.
+  const int rounds = 5, n = 40;
+  std::printf("renders: GOES 8, 64x64, 16 spp, %u hardware threads, %d rounds of %d requests each way\n",
+              std::thread::hardware_concurrency(), rounds, n);
+  auto median_of = [](std::vector<Stats> v) {
+    Stats m;
+    auto med = [&](auto get) {
+      std::vector<double> x;
+      for (const auto& s : v) x.push_back(get(s));
+      std::sort(x.begin(), x.end());
+      return x[x.size() / 2];
+    };
+    m.rps = med([](const Stats& s) { return s.rps; });
+    m.p50 = med([](const Stats& s) { return s.p50; });
+    m.p99 = med([](const Stats& s) { return s.p99; });
+    for (const auto& s : v) m.non200 += s.non200;
+    return m;
+  };
+  std::vector<Stats> vb1, vp1, vh1, vb8, vh8;
+  for (int r = 0; r < rounds; ++r) {
+    vh1.push_back(measure(1, n, over_http));
+    vp1.push_back(measure(1, n, in_process));
+    vb1.push_back(measure(1, n, bare));
+  }
+  const Stats b1 = median_of(vb1), p1 = median_of(vp1), h1 = median_of(vh1);
+  print("pipeline directly, concurrency 1", b1);
   print("route in-process (handle()), conc. 1", p1);
   print("HTTP loopback, concurrency 1", h1);
   std::atomic<long> peak{rss0};
@@ -164,22 +187,26 @@ int main() {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   });
-  const Stats b8 = measure(8, n, bare), h8 = measure(8, n, over_http);
+  for (int r = 0; r < rounds; ++r) {
+    vh8.push_back(measure(8, 4 * n, over_http));
+    vb8.push_back(measure(8, 4 * n, bare));
+  }
   sampling = false;
   sampler.join();
-  print("bare render work, concurrency 8", b8);
+  const Stats b8 = median_of(vb8), h8 = median_of(vh8);
+  print("pipeline directly, concurrency 8", b8);
   print("HTTP loopback, concurrency 8", h8);
-  std::printf("  overhead per request (p50, conc. 1): HTTP vs bare %.2f ms, HTTP vs in-process %.2f ms (goal <= 2 ms)\n",
+  std::printf("  overhead per request (p50, conc. 1): HTTP vs direct %.2f ms, HTTP vs in-process handle() %.2f ms (goal <= 2 ms)\n",
               h1.p50 - b1.p50, h1.p50 - p1.p50);
-  std::printf("  throughput at concurrency 8: HTTP %.1f%% of bare\n", 100.0 * h8.rps / b8.rps);
+  std::printf("  throughput at concurrency 8: HTTP %.1f%% of direct\n", 100.0 * h8.rps / b8.rps);
   std::printf("  resident memory: %.0f MiB at start, %.0f MiB peak under load\n", rss0 / 1024.0, peak.load() / 1024.0);
 
   // A ~1-second light-curve job: the demo shortened; direct run_simulation vs POST ?wait=true.
   nlohmann::json scen = nlohmann::json::parse(std::ifstream(assets + "/scenarios/demo.json"));
-  scen["time"] = {{"start_utc", "2005-04-20T05:00:00Z"}, {"duration_s", 1200}, {"cadence_s", 5}};
+  scen["time"] = {{"start_utc", "2005-04-20T05:00:00Z"}, {"duration_s", 300}, {"cadence_s", 5}};
   const server::Scenario sc = server::parse_scenario(scen);
   std::vector<double> direct, via;
-  for (int rep = 0; rep < 3; ++rep) {
+  for (int rep = 0; rep < 5; ++rep) {
     server::RunOptions ro;
     ro.out_dir = (data / "direct").string();
     ro.progress = Progress::Mode::quiet;
@@ -195,9 +222,9 @@ int main() {
   }
   std::sort(direct.begin(), direct.end());
   std::sort(via.begin(), via.end());
-  std::printf("light-curve job (demo, 241 epochs), median of 3: run_simulation %.3f s, HTTP ?wait=true %.3f s -> "
-              "overhead %+.1f%% (goal <= 5%%)\n",
-              direct[1], via[1], 100.0 * (via[1] - direct[1]) / direct[1]);
+  std::printf("light-curve job (demo, 61 epochs), median of 5 interleaved: run_simulation %.3f s, HTTP ?wait=true "
+              "%.3f s -> overhead %+.1f%% (goal <= 5%%)\n",
+              direct[2], via[2], 100.0 * (via[2] - direct[2]) / direct[2]);
   server.stop();
   svc.shutdown(0);
   std::filesystem::remove_all(data);

@@ -27,6 +27,7 @@ struct GlintService::Impl {
   JobManager jobs;
   AdmissionGate gate;
   std::atomic<int> waiters{0};
+  RenderCache renders{8};
   ServiceContext ctx;
   Router router;
 
@@ -35,7 +36,7 @@ struct GlintService::Impl {
         store(c.data_dir + "/jobs.sqlite"),
         jobs(c, store, metrics),
         gate(std::max(1, c.render_slots), std::max(0, c.render_queue)),
-        ctx{c, store, jobs, metrics, gate, waiters} {
+        ctx{c, store, jobs, metrics, gate, waiters, renders} {
     add_health_routes(router, ctx);
     add_job_routes(router, ctx);
     add_render_routes(router, ctx);

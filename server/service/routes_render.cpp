@@ -20,6 +20,7 @@
 #include "server/pipeline/simulation.hpp"
 #include "server/scenario/scenario_check.hpp"
 #include "server/service/api_error.hpp"
+#include "server/service/render_cache.hpp"
 #include "server/service/request_checks.hpp"
 #include "server/service/service_context.hpp"
 #include "server/service/work_budget.hpp"
@@ -91,21 +92,36 @@ Rendered render_model_view(ServiceContext& ctx, const json& body, bool with_imag
   const double pixels = static_cast<double>(s.resolution) * s.resolution;
   check_work_budget(pixels * (s.target_rel_noise > 0 ? s.max_spp : s.spp), ctx.config.max_render_samples,
                     "this render", "--max-render-samples");
-  cli::GlobalOptions g;
-  g.assets_dir = ctx.config.assets_dir;
-  const render::MaterialLibrary materials = render::MaterialLibrary::load_directory(ctx.config.assets_dir + "/materials");
-  const cli::RenderModel rm = [&] {
+  const std::string key = nlohmann::json{{"model", out.model},
+                                         {"articulation", articulation},
+                                         {"sun", {out.sun.x(), out.sun.y(), out.sun.z()}},  // Sun-tracking joints
+                                         {"bands", s.bands},
+                                         {"spp", s.spp},
+                                         {"target_noise", s.target_rel_noise},
+                                         {"max_spp", s.max_spp},
+                                         {"max_depth", s.max_depth},
+                                         {"resolution", s.resolution},
+                                         {"seed", s.seed}}
+                              .dump();
+  const auto view_of = ctx.renders.get(key, [&] {
+    auto pv = std::make_shared<PreparedView>();
+    cli::GlobalOptions g;
+    g.assets_dir = ctx.config.assets_dir;
     try {
-      return cli::load_render_model(g, out.model, articulation, out.sun);
+      cli::RenderModel rm = cli::load_render_model(g, out.model, articulation, out.sun);
+      pv->model = std::move(rm.model);
+      pv->pose = std::move(rm.pose);
     } catch (const InputError& e) {  // the CLI names its flags; over HTTP the fields
       throw InputError(e.code(), e.where() == "--model" ? "/model" : e.where() == "--articulation" ? "/articulation" : e.where(),
                        e.message());
     }
-  }();
+    pv->materials = render::MaterialLibrary::load_directory(ctx.config.assets_dir + "/materials");
+    pv->engine = render::make_path_tracer(pv->model, pv->materials, s);
+    return std::shared_ptr<const PreparedView>(std::move(pv));
+  });
   out.settings = s;
-  const auto engine = render::make_path_tracer(rm.model, materials, s);
   render::ViewGeometry view{out.sun, out.obs, std::nullopt};
-  out.result = engine->render(rm.pose, view, 0, with_images ? &out.images : nullptr);
+  out.result = view_of->engine->render(view_of->pose, view, {}, with_images ? &out.images : nullptr);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include "server/service/job_manager.hpp"
 #include "server/service/job_store.hpp"
 #include "server/service/metrics.hpp"
+#include "server/service/render_cache.hpp"
 #include "server/service/router.hpp"
 #include "server/service/service_config.hpp"
 
@@ -19,6 +20,7 @@ struct ServiceContext {
   Metrics& metrics;
   AdmissionGate& gate;
   std::atomic<int>& waiters;  ///< requests blocked in ?wait=true
+  RenderCache& renders;       ///< prepared model views of POST /v1/render
 };
 
 /// A slot of the synchronous-work gate, or ApiError 429 (the caller adds Retry-After).
