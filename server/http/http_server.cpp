@@ -147,7 +147,7 @@ void HttpServer::start() {
     impl_->listener->open().wait();
   } catch (const std::exception& e) {
     impl_->listener.reset();
-    throw InputError("cannot_listen", "--host/--port", "cannot listen on " + url() + ": " + e.what());
+    throw InputError(ErrorCode::io_error, "--host/--port", "cannot listen on " + url() + ": " + e.what());
   }
   impl_->open = true;
 }

@@ -25,7 +25,7 @@ class HttpServer {
   HttpServer(const HttpServer&) = delete;
   HttpServer& operator=(const HttpServer&) = delete;
 
-  /// Binds and starts accepting; InputError("cannot_listen") naming --host/--port on failure.
+  /// Binds and starts accepting; InputError (io_error) naming --host/--port on failure.
   void start();
   /// Stops accepting and waits for requests in flight (idempotent).
   void stop();

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "dynamics/core/error.hpp"
 #include <thread>
 
 extern char** environ;
@@ -48,7 +50,7 @@ CliResult run_glint_cli(const std::string& executable, const std::vector<std::st
   const int rc = posix_spawn(&pid, executable.c_str(), &fa, &attr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   posix_spawnattr_destroy(&attr);
-  if (rc != 0) throw std::runtime_error("cannot start " + executable + ": " + std::to_string(rc));
+  if (rc != 0) throw ComputeError(ErrorCode::io_error, "cannot start " + executable + ": " + std::to_string(rc));
 
   CliResult res;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
@@ -56,7 +58,7 @@ CliResult run_glint_cli(const std::string& executable, const std::vector<std::st
   for (int sleep_ms = 1;; sleep_ms = std::min(sleep_ms * 2, 20)) {
     const pid_t w = waitpid(pid, &status, WNOHANG);
     if (w == pid) break;
-    if (w < 0) throw std::runtime_error("waitpid failed");
+    if (w < 0) throw ComputeError(ErrorCode::io_error, "waitpid failed");
     if (std::chrono::steady_clock::now() > deadline) {
       kill(pid, SIGKILL);
       waitpid(pid, &status, 0);

@@ -39,7 +39,7 @@ void run_serve(const GlobalOptions& global, service::ServiceConfig cfg) {
   cfg.assets_dir = assets_dir(global);
   cfg.glint_executable = self_executable();
   if (const char* t = std::getenv("GLINT_API_TOKEN"); t && *t) cfg.token = t;
-  if (cfg.port < 1 || cfg.port > 65535) throw InputError("invalid_value", "--port", "expected 1..65535");
+  if (cfg.port < 1 || cfg.port > 65535) throw InputError(ErrorCode::out_of_range, "--port", "expected 1..65535");
 
   service::GlintService svc(cfg);
   svc.start();

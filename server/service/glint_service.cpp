@@ -48,7 +48,7 @@ struct GlintService::Impl {
 GlintService::GlintService(ServiceConfig config) {
   std::error_code ec;
   std::filesystem::create_directories(config.data_dir, ec);
-  if (ec) throw InputError("cannot_create", "--data-dir", "cannot create " + config.data_dir + ": " + ec.message());
+  if (ec) throw InputError(ErrorCode::io_error, "--data-dir", "cannot create " + config.data_dir + ": " + ec.message());
   impl_ = std::make_unique<Impl>(config);
 }
 

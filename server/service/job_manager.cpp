@@ -168,7 +168,7 @@ void JobManager::run_one(const std::string& id) {
   bool requeue = false;
   try {
     auto rec = store_.get(id);
-    if (!rec) throw std::runtime_error("job vanished from the store");
+    if (!rec) throw InternalError("job vanished from the store");
     store_.mark_running(id, unix_now());
     const server::Scenario sc = server::parse_scenario(nlohmann::json::parse(rec->request));
     live->total = sc.time.offsets_s.size();
@@ -209,9 +209,9 @@ void JobManager::run_one(const std::string& id) {
   } catch (const JobTimedOut& e) {
     error = error_body("timeout", e.what(), "")["error"];
   } catch (const InputError& e) {
-    error = error_body(e.code(), e.message(), e.where())["error"];
+    error = error_body(std::string(e.code_name()), e.message(), e.where())["error"];
   } catch (const ComputeError& e) {
-    error = error_body(e.code(), e.what(), "")["error"];
+    error = error_body(std::string(e.code_name()), e.what(), "")["error"];
   } catch (const std::exception& e) {
     error = error_body("internal", std::string("internal error: ") + e.what(), "")["error"];
   }

@@ -22,7 +22,7 @@ const char* to_string(JobState s) {
 JobState job_state_from(const std::string& s) {
   for (JobState st : {JobState::queued, JobState::running, JobState::done, JobState::failed, JobState::cancelled})
     if (s == to_string(st)) return st;
-  throw std::runtime_error("job store: unknown state '" + s + "'");
+  throw InternalError("job store: unknown state '" + s + "'");
 }
 
 namespace {
@@ -65,7 +65,7 @@ class Statement {
 
  private:
   [[noreturn]] void fail(const char* what) const {
-    throw std::runtime_error(std::string("job store ") + what + ": " + sqlite3_errmsg(db_));
+    throw ComputeError(ErrorCode::io_error, std::string("job store ") + what + ": " + sqlite3_errmsg(db_));
   }
   sqlite3* db_;
   sqlite3_stmt* st_ = nullptr;
@@ -99,7 +99,7 @@ JobStore::JobStore(const std::string& path) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
-    throw InputError("cannot_open", "--data-dir", "cannot open the job database " + path + ": " + msg);
+    throw InputError(ErrorCode::io_error, "--data-dir", "cannot open the job database " + path + ": " + msg);
   }
   sqlite3_busy_timeout(db_, 5000);
   // WAL: readers never block the writer; synchronous=NORMAL is durable across a process crash
@@ -121,7 +121,7 @@ void JobStore::exec(const char* sql) {
   if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
     std::string msg = err ? err : "unknown";
     sqlite3_free(err);
-    throw std::runtime_error(std::string("job store: ") + msg + " in " + sql);
+    throw ComputeError(ErrorCode::io_error, std::string("job store: ") + msg + " in " + sql);
   }
 }
 

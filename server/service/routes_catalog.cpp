@@ -31,7 +31,7 @@ render::Model load_named(ServiceContext& ctx, const std::string& name) {
   try {
     return render::load_model(ctx.config.assets_dir + "/models", name);
   } catch (const InputError& e) {
-    throw ApiError(404, e.code(), e.message(), "name");
+    throw ApiError(404, std::string(e.code_name()), e.message(), "name");
   }
 }
 

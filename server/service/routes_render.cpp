@@ -43,7 +43,7 @@ Answer answer_of(const http::HttpRequest& req) {
 Eigen::Vector3d direction(JsonReader& r, const std::string& key) {
   const auto v = r.get_numbers(key, 3);
   const Eigen::Vector3d d(v[0], v[1], v[2]);
-  if (!std::isfinite(d.norm()) || d.norm() == 0.0) r.fail(key, "invalid_value", "expected a non-zero finite direction");
+  if (!std::isfinite(d.norm()) || d.norm() == 0.0) r.fail(key, ErrorCode::invalid_value, "expected a non-zero finite direction");
   return d.normalized();
 }
 
@@ -66,7 +66,7 @@ Rendered render_model_view(ServiceContext& ctx, const json& body, bool with_imag
   out.sun = direction(r, "sun_dir_body");
   out.obs = direction(r, "obs_dir_body");
   if (out.sun.cross(out.obs).norm() < 1e-9)
-    r.fail("obs_dir_body", "invalid_value",
+    r.fail("obs_dir_body", ErrorCode::invalid_value,
            "is parallel to sun_dir_body (phase angle 0° or 180°): the phase plane is undefined; tilt one direction slightly");
   render::RenderSettings s;
   s.spp = 16;
