@@ -5,7 +5,8 @@ glint_add_library(glint_server ${CMAKE_CURRENT_SOURCE_DIR})
 get_target_property(_server_srcs glint_server SOURCES)
 list(FILTER _server_srcs EXCLUDE REGEX ".*/server/(http|service)/.*")
 set_target_properties(glint_server PROPERTIES SOURCES "${_server_srcs}")
-target_link_libraries(glint_server PUBLIC glint_renderer CLI11::CLI11)
+target_link_libraries(glint_server PUBLIC glint_renderer CLI11::CLI11 opencv_core
+  PRIVATE TBB::tbb opencv_imgproc)
 
 # server/openapi.json is compiled in (GET /v1/openapi.json serves exactly the committed file).
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json)

@@ -57,6 +57,7 @@ enum class ErrorCode : std::uint8_t {
   spk_coverage,           // an epoch outside the SPK kernel's coverage
   spk_chain,              // the SPK segment centres do not chain to the solar-system barycentre
   embree,                 // Embree failed (device creation, scene build)
+  opengl,                 // OSMesa/OpenGL failed (no context, unsupported version, GL error)
   sgp4_mean_eccentricity,      // SGP4 status 1
   sgp4_mean_motion,            // SGP4 status 2
   sgp4_perturbed_eccentricity, // SGP4 status 3
@@ -77,7 +78,7 @@ struct ErrorCodeInfo {
 };
 
 /// The one table of codes, in enum order (a static_assert checks it).
-inline constexpr std::array<ErrorCodeInfo, 44> kErrorCodes = {{
+inline constexpr std::array<ErrorCodeInfo, 45> kErrorCodes = {{
     {ErrorCode::invalid_json, "invalid_json", ErrorKind::input},
     {ErrorCode::wrong_type, "wrong_type", ErrorKind::input},
     {ErrorCode::missing_field, "missing_field", ErrorKind::input},
@@ -114,6 +115,7 @@ inline constexpr std::array<ErrorCodeInfo, 44> kErrorCodes = {{
     {ErrorCode::spk_coverage, "spk_coverage", ErrorKind::compute},
     {ErrorCode::spk_chain, "spk_chain", ErrorKind::compute},
     {ErrorCode::embree, "embree", ErrorKind::compute},
+    {ErrorCode::opengl, "opengl", ErrorKind::compute},
     {ErrorCode::sgp4_mean_eccentricity, "sgp4_mean_eccentricity", ErrorKind::compute},
     {ErrorCode::sgp4_mean_motion, "sgp4_mean_motion", ErrorKind::compute},
     {ErrorCode::sgp4_perturbed_eccentricity, "sgp4_perturbed_eccentricity", ErrorKind::compute},

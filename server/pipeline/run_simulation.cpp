@@ -33,8 +33,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Workers a run gets: the caller plus at most the shared pool's threads (reported honestly).
 int worker_count(int requested) {
-  return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int available = Executor::shared().size() + 1;
+  return requested > 0 ? std::min(requested, available) : std::max(1, available - 1);
 }
 }  // namespace
 
@@ -79,6 +81,12 @@ RunReport run_curve(const Simulation& sim, RowSink& sink, const RunOptions& opti
   if (sim.curve_index() != 0) meta.extra["curve_index"] = sim.curve_index();
   sink.finish(make_run_metadata(meta));
   return report;
+}
+
+RunReport run_curve(const Simulation& sim, RowSink& sink, RunControl* control, const RunOptions& options) {
+  RunOptions opt = options;
+  opt.control = control;
+  return run_curve(sim, sink, opt);
 }
 
 RunReport run_simulation(const Scenario& scenario, const std::string& assets_dir, const RunOptions& options) {

@@ -14,7 +14,7 @@ namespace glint::server {
 
 struct RunOptions {
   std::string out_dir;             ///< run_simulation: the folder; run_curve: frames go here if the scenario asks (empty: none)
-  int threads = 0;                 ///< epoch workers (0 = all cores)
+  int threads = 0;                 ///< epoch workers (0 = all cores; at most the shared executor size + 1)
   Progress::Mode progress = Progress::Mode::automatic;  ///< run_simulation's terminal observer
   RunControl* control = nullptr;   ///< cancellation and progress observers (optional)
 };
@@ -31,6 +31,9 @@ struct RunReport {
 /// Every epoch of `sim` into `sink`, then sink.finish(metadata of the run). A failure aborts
 /// the sink and rethrows; a cancellation (options.control) aborts it and throws RunCancelled.
 RunReport run_curve(const Simulation& sim, RowSink& sink, const RunOptions& options);
+/// The same with the control given apart (the form planned in the seams note): `control`
+/// replaces options.control.
+RunReport run_curve(const Simulation& sim, RowSink& sink, RunControl* control, const RunOptions& options);
 
 /// The scenario into options.out_dir; throws RunCancelled if options.control was cancelled
 /// (no final file is written then).

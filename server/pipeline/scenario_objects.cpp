@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/core/error.hpp"
 #include "dynamics/orbit/tle.hpp"
+#include "renderer/integrator/make_render_engine.hpp"
 #include "renderer/model/load_model.hpp"
 
 namespace glint::server {
@@ -23,8 +25,8 @@ void apply_articulation(render::Model& model, const std::string& joint_name, con
   render::Joint& joint = model.joints[j];
   auto check = [&](double a, const std::string& ptr) {
     if (a < joint.min_rad - 1e-12 || a > joint.max_rad + 1e-12)
-      throw InputError(ErrorCode::out_of_range, ptr, "angle " + std::to_string(a * 180 / M_PI) + " deg is outside the joint's limits [" +
-                                               std::to_string(joint.min_rad * 180 / M_PI) + ", " + std::to_string(joint.max_rad * 180 / M_PI) + "] deg");
+      throw InputError(ErrorCode::out_of_range, ptr, "angle " + std::to_string(a * 180 / kPi) + " deg is outside the joint's limits [" +
+                                               std::to_string(joint.min_rad * 180 / kPi) + ", " + std::to_string(joint.max_rad * 180 / kPi) + "] deg");
   };
   switch (spec.law) {
     case ArticulationSpec::Law::fixed:
@@ -80,24 +82,12 @@ render::MaterialLibrary load_materials_for(const render::Model& model, const Obj
   return used;
 }
 
-render::RenderSettings render_settings(const RenderSpec& spec) {
-  render::RenderSettings s;
-  s.bands = spec.bands;
-  s.spp = spec.spp;
-  s.target_rel_noise = spec.target_rel_noise;
-  s.max_spp = spec.max_spp;
-  s.max_depth = spec.max_depth;
-  s.resolution = spec.resolution;
-  s.seed = spec.seed;
-  s.earthshine = spec.earthshine;
-  s.earth_albedo = spec.earth_albedo;
-  return s;
-}
+render::RenderSettings render_settings(const RenderSpec& spec) { return spec; }
 
 std::unique_ptr<render::RenderEngine> make_engine(const render::Model& model, const render::MaterialLibrary& materials,
                                                   const RenderSpec& spec, int threads) {
   (void)threads;  // the engine parallelises with TBB; callers bound it with tbb::global_control
-  return render::make_path_tracer(model, materials, render_settings(spec));
+  return render::make_render_engine(spec.engine, model, materials, spec);
 }
 
 std::shared_ptr<const OrbitPropagator> make_orbit(const OrbitSpec& orbit) {
@@ -113,7 +103,7 @@ Site make_site(const ObserverSpec& observer, const std::string& assets_dir) {
 int choose_exposure_samples(const TimeSpec& time, double spin_rate_radps) {
   if (time.exposure_s <= 0.0) return 1;
   if (time.exposure_samples > 0) return time.exposure_samples;
-  const double step_rad = 2.0 * M_PI / 180.0;
+  const double step_rad = 2.0 * kPi / 180.0;
   double n = std::ceil(spin_rate_radps * time.exposure_s / step_rad);
   return static_cast<int>(std::min(256.0, std::max(4.0, n)));
 }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/attitude/attitude_config.hpp"
 #include "dynamics/attitude/attitude_source.hpp"
 #include "dynamics/attitude/quaternion.hpp"
@@ -28,7 +29,7 @@
 namespace glint::server {
 namespace {
 
-constexpr double kRad2Deg = 180.0 / M_PI;
+constexpr double kRad2Deg = 180.0 / kPi;
 // Render-sample index space per epoch: exposure sub-sample k of epoch i renders as i·K + k.
 constexpr std::uint64_t kSubsampleStride = 1024;
 
@@ -180,6 +181,7 @@ LightCurveRow Simulation::compute_row(std::size_t index) const {
       r = assets_->engine->render(v->pose, view_geometry(*v), render::SampleKey{options_.curve_index, index * kSubsampleStride + k},
                                   nullptr);
     }
+    if (r.noise_target_missed) row.flags |= kFlagNoiseTargetMissed;
     // Scale to the centre's ranges so one magnitude formula applies to the average.
     const EpochGeometry& gk = v->geometry;
     double w = gk.sunlit_fraction * std::pow(g.range_m / gk.range_m, 2) * std::pow(g.sun_distance_m / gk.sun_distance_m, 2);
@@ -218,6 +220,10 @@ Simulation::Frame Simulation::render_frame(std::size_t index, render::FrameImage
   f.sun_dir_body = v.sun_dir_body;
   f.obs_dir_body = v.obs_dir_body;
   f.phase_angle_deg = v.geometry.phase_angle_rad * kRad2Deg;
+  f.pose = v.pose;
+  f.angles = v.angles;
+  f.omega_body_radps = v.attitude.omega_B_radps;
+  f.range_m = v.geometry.range_m;
   return f;
 }
 

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "dynamics/time/epoch.hpp"
+#include "renderer/integrator/render_settings.hpp"
+#include "dynamics/util/json_text.hpp"
 
 namespace glint::server {
 
@@ -61,21 +63,14 @@ struct AttitudeSpec {
   nlohmann::json settings;    ///< the whole attitude object, parsed by the attitude layer
 };
 
-struct RenderSpec {
-  std::string engine = "pathtrace";
-  std::vector<std::string> bands{"V"};
-  int spp = 64;                    ///< samples per pixel (fixed budget, or the first pass)
-  double target_rel_noise = 0.0;   ///< 1σ relative error goal; 0: fixed spp
-  int max_spp = 4096;              ///< budget when target_rel_noise > 0
-  int max_depth = 4;               ///< path bounces
-  int resolution = 128;            ///< pixels along each image side
-  std::uint64_t seed = 1;
-  bool earthshine = false;
-  double earth_albedo = 0.3;
+/// The scenario's "render" object: the engine name and its settings (names, defaults and
+/// ranges from renderer/integrator/render_settings.hpp, shared with `glint render`).
+struct RenderSpec : render::RenderSettings {
+  std::string engine = render::setting::engine_default;  ///< render_engine_names()
 };
 
 struct ObservingSpec {
-  double min_elevation_deg = 10.0;      ///< [deg] below: flagged low_elevation
+  double min_elevation_deg = 10.0;      ///< [deg] below: flagged below_min_elevation
   double max_sun_elevation_deg = -12.0; ///< [deg] Sun above at the site: flagged daylight
   bool extinction = false;              ///< apply k_band × airmass
 };
@@ -104,8 +99,8 @@ struct Scenario {
 Scenario parse_scenario(const nlohmann::json& document);
 /// Reads a file (JSON syntax errors name line and column) and parses it.
 Scenario load_scenario_file(const std::string& path);
-/// Parses JSON text; syntax errors become InputError(ErrorCode::invalid_json).
-nlohmann::json parse_json_text(const std::string& text, const std::string& origin);
+/// Parses JSON text; syntax errors become InputError(ErrorCode::invalid_json) at origin:line:column.
+using glint::parse_json_text;
 
 /// Upper bound on epochs in one scenario (memory and time guard; surveys split larger work).
 inline constexpr std::size_t kMaxEpochs = 10'000'000;

@@ -4,14 +4,17 @@
 #include <fstream>
 #include <sstream>
 
+#include "dynamics/core/constants.hpp"
 #include "dynamics/core/error.hpp"
 #include "dynamics/util/json_reader.hpp"
+#include "renderer/integrator/make_render_engine.hpp"
+#include "dynamics/util/json_text.hpp"
 #include "server/scenario/scenario.hpp"
 
 namespace glint::server {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = kPi / 180.0;
 
 ArticulationSpec parse_articulation(JsonReader r) {
   ArticulationSpec a;
@@ -167,25 +170,38 @@ AttitudeSpec parse_attitude(JsonReader r, const nlohmann::json& raw) {
   return a;
 }
 
+template <typename T>
+T int_setting(JsonReader& r, const render::SettingSpec<T>& spec) {
+  return static_cast<T>(r.opt_int(spec.key, spec.min, spec.max).value_or(spec.default_value));
+}
+
+double real_setting(JsonReader& r, const render::SettingSpec<double>& spec) {
+  return r.get_number_or(spec.key, spec.default_value, Range::closed(spec.min, spec.max));
+}
+
+// Names, defaults and ranges come from the renderer's table (render_settings.hpp); the
+// engine-specific rules (even spp, max_spp >= spp) are checked by validate_engine_settings
+// in scenario_check, which names the same keys.
 RenderSpec parse_render(JsonReader r) {
+  namespace set = render::setting;
   RenderSpec s;
-  s.engine = r.opt_enum("engine", {"pathtrace"}).value_or("pathtrace");
+  s.engine = r.opt_enum("engine", render::render_engine_names()).value_or(set::engine_default);
   if (r.has("bands")) {
     s.bands = r.get_strings("bands", 1);
     for (size_t i = 0; i < s.bands.size(); ++i)
       for (size_t j = 0; j < i; ++j)
         if (s.bands[i] == s.bands[j]) throw InputError(ErrorCode::duplicate, r.at("bands") + "/" + std::to_string(i), "band \"" + s.bands[i] + "\" is listed twice");
   }
-  s.spp = static_cast<int>(r.opt_int("spp", 2, 1 << 20).value_or(s.spp));
-  s.target_rel_noise = r.get_number_or("target_noise", 0.0, Range{0.0, 1.0, true, true});
-  s.max_spp = static_cast<int>(r.opt_int("max_spp", 1, 1 << 24).value_or(s.max_spp));
+  s.spp = int_setting(r, set::spp);
+  s.target_rel_noise = real_setting(r, set::target_noise);
+  s.max_spp = int_setting(r, set::max_spp);
   if (s.target_rel_noise > 0.0 && s.max_spp < s.spp)
     r.fail("max_spp", ErrorCode::inconsistent, "max_spp (" + std::to_string(s.max_spp) + ") must be >= spp (" + std::to_string(s.spp) + ")");
-  s.max_depth = static_cast<int>(r.opt_int("max_depth", 1, 64).value_or(s.max_depth));
-  s.resolution = static_cast<int>(r.opt_int("resolution", 4, 8192).value_or(s.resolution));
-  s.seed = static_cast<std::uint64_t>(r.opt_int("seed", 0, INT64_MAX).value_or(1));
+  s.max_depth = int_setting(r, set::max_depth);
+  s.resolution = int_setting(r, set::resolution);
+  s.seed = static_cast<std::uint64_t>(r.opt_int("seed", 0, INT64_MAX).value_or(static_cast<std::int64_t>(set::seed_default)));
   s.earthshine = r.get_bool_or("earthshine", false);
-  s.earth_albedo = r.get_number_or("earth_albedo", s.earth_albedo, Range::closed(0.0, 1.0));
+  s.earth_albedo = real_setting(r, set::earth_albedo);
   r.finish();
   return s;
 }
@@ -231,31 +247,8 @@ Scenario parse_scenario(const nlohmann::json& doc) {
   return s;
 }
 
-nlohmann::json parse_json_text(const std::string& text, const std::string& origin) {
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // Translate the byte offset into line:column for people.
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
-    }
-    std::string what = e.what();
-    auto pos = what.find("syntax error");
-    throw InputError(ErrorCode::invalid_json, origin + ":" + std::to_string(line) + ":" + std::to_string(col),
-                     "not valid JSON (" + (pos == std::string::npos ? what : what.substr(pos)) + ")");
-  } catch (const nlohmann::json::exception& e) {
-    // e.g. a number too large for a double (found by fuzzing: tests/fuzz/regressions/scenario/)
-    throw InputError(ErrorCode::invalid_json, origin, std::string("not valid JSON (") + e.what() + ")");
-  }
-}
-
 Scenario load_scenario_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(ErrorCode::file_not_found, path, "cannot open the scenario file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scenario(parse_json_text(ss.str(), path));
+  return parse_scenario(read_json_file(path, "cannot open the scenario file"));
 }
 
 }  // namespace glint::server

@@ -1,0 +1,49 @@
+#include "renderer/integrator/make_render_engine.hpp"
+
+#include "dynamics/core/error.hpp"
+#if GLINT_HAVE_RASTER
+#include "renderer/raster/raster_engine.hpp"
+#endif
+
+namespace glint::render {
+
+namespace {
+
+void check_name(const std::string& name) {
+  for (const auto& n : render_engine_names())
+    if (n == name) return;
+  std::string known;
+  for (const auto& n : render_engine_names()) known += (known.empty() ? "" : ", ") + n;
+  throw InputError(ErrorCode::invalid_value, "render.engine", "unknown engine '" + name + "' (available: " + known + ")");
+}
+
+}  // namespace
+
+const std::vector<std::string>& render_engine_names() {
+#if GLINT_HAVE_RASTER
+  static const std::vector<std::string> names{"pathtrace", "raster"};
+#else
+  static const std::vector<std::string> names{"pathtrace"};  // built without OSMesa
+#endif
+  return names;
+}
+
+void validate_engine_settings(const std::string& engine, const RenderSettings& settings) {
+  check_name(engine);
+  validate_common_settings(settings);
+  if (engine == "pathtrace") validate_path_trace_settings(settings);
+  if (engine == "raster" && settings.earthshine)
+    throw InputError(ErrorCode::invalid_value, "earthshine", "the raster engine has no Earthshine (direct sunlight only); "
+                                                    "use engine pathtrace");
+}
+
+std::unique_ptr<RenderEngine> make_render_engine(const std::string& name, const Model& model,
+                                                 const MaterialLibrary& materials, const RenderSettings& settings) {
+  validate_engine_settings(name, settings);
+#if GLINT_HAVE_RASTER
+  if (name == "raster") return make_raster_engine(model, materials, settings);
+#endif
+  return make_path_tracer(model, materials, settings);
+}
+
+}  // namespace glint::render
