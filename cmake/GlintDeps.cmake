@@ -19,12 +19,9 @@ pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)  # time scales, frames (dy
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)    # FFT power spectra (server/analysis, PRIVATE)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)  # headless OpenGL, raster engine (renderer/raster, PRIVATE)
 
-# ---- Dependencies of features that are still to land: find them here and link them PRIVATE
-# to the one library whose sources use them, in the same commit as that code.
-#   HTTP service (issue #14, server/http, server/service):
-#     find_package(cpprestsdk REQUIRED)   -> cpprestsdk::cpprest
-#     find_package(OpenSSL REQUIRED)      -> OpenSSL::SSL OpenSSL::Crypto
-#     find_package(SQLite3 REQUIRED)      -> SQLite::SQLite3 (job store)
+find_package(cpprestsdk REQUIRED)                  # HTTP listener (server/http, glint_service PRIVATE)
+find_package(OpenSSL REQUIRED)                     # needed by Debian's cpprestsdk at link time (glint_service PRIVATE)
+find_package(SQLite3 REQUIRED)                     # job store (server/service, glint_service PRIVATE)
 # The Debian packages stay in scripts/install-deps.sh.
 
 if(GLINT_TESTS)

@@ -1,6 +1,8 @@
 #include "server/analysis/chart.hpp"
 
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "renderer/film/image_io.hpp"
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -94,14 +96,11 @@ void draw_bars(Chart& c, const std::vector<std::string>& labels, const std::vect
   }
 }
 
+// Through libpng (render::write_png): OpenCV's imgcodecs is not linked (start-up time).
 void write_png(const cv::Mat& image, const std::string& path) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, image);
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) throw ComputeError(ErrorCode::io_error, "cannot write " + path);
+  cv::Mat rgb;
+  cv::cvtColor(image, rgb, image.channels() == 1 ? cv::COLOR_GRAY2RGB : cv::COLOR_BGR2RGB);
+  render::write_png(path, rgb.cols, rgb.rows, 3, rgb.ptr<unsigned char>(0));
 }
 
 }  // namespace glint::analysis

@@ -25,5 +25,6 @@ Command add_attitude_command(CLI::App& app, const GlobalOptions& global);
 Command add_render_command(CLI::App& app, const GlobalOptions& global);
 Command add_analyze_command(CLI::App& app, const GlobalOptions& global);
 Command add_survey_command(CLI::App& app, const GlobalOptions& global);
+Command add_serve_command(CLI::App& app, const GlobalOptions& global);  ///< server/service/cmd_serve.cpp
 
 }  // namespace glint::cli
