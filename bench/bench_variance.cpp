@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/model/articulation.hpp"
 #include "renderer/integrator/path_tracer.hpp"
 #include "renderer/sampling/hash.hpp"
 #include "renderer/scene/model_source.hpp"
@@ -119,7 +120,7 @@ std::vector<Geometry> geometries(const MaterialLibrary& lib, int n_random) {
   for (const std::string model : {"goes8", "boxwing", "envisat", "rocket_stage"}) {
     const Model m = resolve_model(GLINT_ASSETS_DIR, model, "model");
     (void)lib;
-    for (const auto& [part, n] : largest_faces(m, default_pose(m))) {
+    for (const auto& [part, n] : largest_faces(m, pose_model(m))) {
       const std::string base = model + " " + part;
       const bool goes = model == "goes8";
       auto add = [&](const std::string& what, double th, double off, const std::string& mats) {
@@ -241,7 +242,7 @@ int main(int argc, char** argv) {
     if (!force_materials.empty()) g.materials = force_materials;
     if (!models.count(g.model)) models.emplace(g.model, resolve_model(GLINT_ASSETS_DIR, g.model, "model"));
     const Model& model = models.at(g.model);
-    const Pose pose = default_pose(model);
+    const Pose pose = pose_model(model);
     const ViewGeometry view{g.sun, g.obs, std::nullopt};
     const MaterialLibrary& lib = libs.at(g.materials);
     const std::string key = key_of(g, ref_s, ref_seeds);

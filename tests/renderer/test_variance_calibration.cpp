@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "renderer/model/articulation.hpp"
 #include "renderer/integrator/path_tracer.hpp"
 #include "scene_builders.hpp"
 
