@@ -35,31 +35,25 @@ else
   echo "install-deps: Debian packages present"
 fi
 
-# The Python client's test environment (clients/python/run_tests.sh, run by CTest): a small
-# venv, rebuilt only when its requirements change (the stamp is a copy of the file).
-CLIENT_VENV="$here/.venv-client"
-CLIENT_REQ="$here/clients/python/requirements-test.txt"
-if [ ! -x "$CLIENT_VENV/bin/python" ] || ! cmp -s "$CLIENT_REQ" "$CLIENT_VENV/.req-stamp"; then
-  echo "install-deps: preparing the client test venv in .venv-client"
-  python3 -m venv "$CLIENT_VENV"
-  "$CLIENT_VENV/bin/pip" install -q --disable-pip-version-check -r "$CLIENT_REQ"
-  cp "$CLIENT_REQ" "$CLIENT_VENV/.req-stamp"
-else
-  echo "install-deps: client test venv present"
-fi
+# A project-local venv made from a requirements file, rebuilt only when the file changes (the
+# stamp is a copy of it).
+ensure_venv() {  # dir requirements label
+  local dir=$1 req=$2 label=$3
+  if [ ! -x "$dir/bin/python" ] || ! cmp -s "$req" "$dir/.req-stamp"; then
+    echo "install-deps: preparing $label in $(basename "$dir")"
+    python3 -m venv "$dir"
+    "$dir/bin/pip" install -q --disable-pip-version-check -r "$req"
+    cp "$req" "$dir/.req-stamp"
+  else
+    echo "install-deps: $label present"
+  fi
+}
+
+# The Python client's test environment (clients/python/run_tests.sh, run by CTest).
+ensure_venv "$here/.venv-client" "$here/clients/python/requirements-test.txt" "the client test venv"
 
 # Python tools that regenerate reference fixtures (tests read the committed fixtures and do
-# not need them): only with --reference, kept in a project-local venv.
-VENV="$here/.venv"
-REQ="$here/scripts/requirements-ref.txt"
+# not need them): only with --reference.
 if [ "${1:-}" = "--reference" ]; then
-  stamp="$VENV/.req-stamp"
-  if [ ! -x "$VENV/bin/python" ] || ! cmp -s "$REQ" "$stamp"; then
-    echo "install-deps: preparing Python venv in .venv"
-    python3 -m venv "$VENV"
-    "$VENV/bin/pip" install -q --disable-pip-version-check -r "$REQ"
-    cp "$REQ" "$stamp"
-  else
-    echo "install-deps: Python venv present"
-  fi
+  ensure_venv "$here/.venv" "$here/scripts/requirements-ref.txt" "the reference venv"
 fi
