@@ -19,15 +19,6 @@ void check_name(const std::string& name) {
 
 }  // namespace
 
-const std::vector<std::string>& render_engine_names() {
-#if GLINT_HAVE_RASTER
-  static const std::vector<std::string> names{"pathtrace", "raster"};
-#else
-  static const std::vector<std::string> names{"pathtrace"};  // built without OSMesa
-#endif
-  return names;
-}
-
 void validate_engine_settings(const std::string& engine, const RenderSettings& settings) {
   check_name(engine);
   validate_common_settings(settings);

@@ -9,9 +9,6 @@
 
 namespace glint::render {
 
-/// The engines this build provides, in the order the help text lists them.
-const std::vector<std::string>& render_engine_names();
-
 /// Checks the settings `engine` reads (every engine: the common fields; "pathtrace": also its
 /// own). InputError naming the settings key, or "render.engine" for an unknown engine.
 void validate_engine_settings(const std::string& engine, const RenderSettings& settings);

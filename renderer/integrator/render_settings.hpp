@@ -67,4 +67,16 @@ void validate_render_settings(const RenderSettings& settings);
 /// The CLI flag of a table key ("target_noise" → "--target-noise"); "--" + key if not in the table.
 std::string flag_of_setting(const std::string& key);
 
+/// The engines this build provides (make_render_engine builds each), in help-text order.
+/// Inline, so the scenario parser checks `render.engine` without linking the engines (the
+/// fuzz targets build the parsers alone).
+inline const std::vector<std::string>& render_engine_names() {
+#if GLINT_HAVE_RASTER
+  static const std::vector<std::string> names{"pathtrace", "raster"};
+#else
+  static const std::vector<std::string> names{"pathtrace"};  // built without OSMesa
+#endif
+  return names;
+}
+
 }  // namespace glint::render

@@ -141,8 +141,9 @@ def test_work_budget(shared_server):
 
 def test_render_json_matches_cli(client):
     out = client.render(**RENDER)
+    # No seed on either side: the service and the CLI take the same default (one settings table).
     cli = json.loads(run_cli("render", "--model", "goes8", "--sun-dir", "1,0,0", "--obs-dir", "0.8,0.6,0",
-                             "--resolution", "64", "--spp", "16", "--seed", "0").stdout)
+                             "--resolution", "64", "--spp", "16").stdout)
     assert out["bands"]["V"]["intensity_m2"] == cli["bands"]["V"]["intensity_m2"]
     assert out["bands"]["V"]["intensity_sigma_m2"] == cli["bands"]["V"]["intensity_sigma_m2"]
     assert out["phase_angle_deg"] == pytest.approx(math.degrees(math.acos(0.8)), abs=1e-9)
@@ -179,7 +180,7 @@ def test_tables_match_cli(client, tmp_path):
     assert client.geometry(s, "csv") == run_cli("geometry", "--scenario", str(p), "--format", "csv").stdout
     assert client.attitude(s, "csv") == run_cli("attitude", str(p), "--format", "csv").stdout
     assert client.geometry(s)["columns"][0] == "epoch_utc"
-    assert len(client.attitude(s)["attitude"]) == 13
+    assert len(client.attitude(s)["rows"]) == 13
     with pytest.raises(GlintError) as e:
         client.geometry(dict(s, observer={"site": "Atlantis"}))
     assert e.value.status == 400 and e.value.field.startswith("/observer")
