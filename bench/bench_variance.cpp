@@ -15,6 +15,8 @@
 //
 //   bench_variance [--cache FILE] [--seeds N] [--ref-seeds R] [--threads T] [--only SUBSTR]
 //                  [--depth D] [--random N] [--materials real|smooth|lambert] [--quick] [--csv]
+//                  [--modes fixed|adaptive|both] [--wrinkles statistical|explicit]
+//                  [--only-material NAME] [--geometry MODEL:sx,sy,sz:ox,oy,oz]...
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -62,10 +64,16 @@ V3 uniform_dir(std::uint64_t i, std::uint64_t d) {
 }
 double phase_deg(const Geometry& g) { return std::acos(std::clamp(g.sun.dot(g.obs), -1.0, 1.0)) / kDeg; }
 
+std::string g_only_material;  // --only-material: every other material black (where the variance is)
+
 MaterialLibrary library(const std::string& kind, const MaterialLibrary& real) {
   MaterialLibrary lib;
   for (const auto& n : real.names()) {
     Material m = real.get(n);
+    if (!g_only_material.empty() && n != g_only_material) {
+      lib.add(Material::lambert(n, 0.0));
+      continue;
+    }
     if (kind == "smooth") m.roughness.reset();
     if (kind == "lambert") m = Material::lambert(n, 0.5);
     lib.add(m);
@@ -146,12 +154,13 @@ struct Ref {
   double mean = 0, rel_se = 0;
 };
 
-std::string key_of(const Geometry& g, const RenderSettings& s, int seeds) {
-  char buf[512];
+std::string key_of(const Geometry& g, const RenderSettings& s, int seeds, WrinkleMode w) {
+  char buf[560];
   std::snprintf(buf, sizeof buf, "%s|%s|%.9f,%.9f,%.9f|%.9f,%.9f,%.9f|res%d spp%d depth%d seeds%d", g.name.c_str(),
                 g.materials.c_str(), g.sun.x(), g.sun.y(), g.sun.z(), g.obs.x(), g.obs.y(), g.obs.z(), s.resolution,
                 s.spp, s.max_depth, seeds);
-  return buf;
+  return std::string(buf) + (w == WrinkleMode::statistical ? "|wrinkles statistical" : "") +
+         (g_only_material.empty() ? "" : "|only " + g_only_material);
 }
 
 std::map<std::string, Ref> load_cache(const std::string& path) {
@@ -181,6 +190,9 @@ int main(int argc, char** argv) {
   int seeds = 24, ref_seeds = 8, threads = 2, n_random = 12;
   bool csv = false;
   int depth = 4;
+  std::string which_modes = "both";
+  std::vector<std::string> custom;
+  WrinkleMode wrinkles = WrinkleMode::statistical;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
@@ -194,6 +206,10 @@ int main(int argc, char** argv) {
     else if (a == "--depth") depth = std::stoi(next());
     else if (a == "--quick") seeds = 12, ref_seeds = 6, n_random = 6;
     else if (a == "--csv") csv = true;
+    else if (a == "--modes") which_modes = next();  // fixed | adaptive | both
+    else if (a == "--only-material") g_only_material = next();
+    else if (a == "--geometry") custom.push_back(next());  // MODEL:sx,sy,sz:ox,oy,oz (body frame), named "custom N"
+    else if (a == "--wrinkles") wrinkles = next() == "explicit" ? WrinkleMode::explicit_field : WrinkleMode::statistical;
     else {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
       return 2;
@@ -214,10 +230,10 @@ int main(int argc, char** argv) {
   {
     Mode f{"fixed spp 16 res 64", base};
     f.s.spp = 16, f.s.resolution = 64;
-    modes.push_back(f);
+    if (which_modes != "adaptive") modes.push_back(f);
     Mode a{"adaptive 1% pilot 4 res 64", base};
     a.s.spp = 4, a.s.resolution = 64, a.s.target_rel_noise = 0.01, a.s.max_spp = 4096;
-    modes.push_back(a);
+    if (which_modes != "fixed") modes.push_back(a);
   }
 
   auto cache = load_cache(cache_path);
@@ -237,7 +253,23 @@ int main(int argc, char** argv) {
                 "ref se%");
   else
     std::printf("geometry,materials,sun_dir_body,obs_dir_body,phase_deg,I_ref_m2,ref_rel_se,mode,true_rel,reported_rel,ratio,ms,time_to_1pct_ms\n");
-  for (Geometry g : geometries(real, n_random)) {
+  std::vector<Geometry> all = geometries(real, n_random);
+  for (size_t c = 0; c < custom.size(); ++c) {
+    const std::string& spec = custom[c];
+    const auto c1 = spec.find(':'), c2 = spec.find(':', c1 + 1);
+    auto parse = [](const std::string& t) {
+      V3 v;
+      std::sscanf(t.c_str(), "%lf,%lf,%lf", &v.x(), &v.y(), &v.z());
+      return V3(v.normalized());
+    };
+    if (c1 == std::string::npos || c2 == std::string::npos) {
+      std::fprintf(stderr, "--geometry expects MODEL:sx,sy,sz:ox,oy,oz\n");
+      return 2;
+    }
+    all.push_back({"custom " + std::to_string(c), spec.substr(0, c1), "real", parse(spec.substr(c1 + 1, c2 - c1 - 1)),
+                   parse(spec.substr(c2 + 1)), spec.substr(0, c1) == "goes8"});
+  }
+  for (Geometry g : all) {
     if (!only.empty() && g.name.find(only) == std::string::npos) continue;
     if (!force_materials.empty()) g.materials = force_materials;
     if (!models.count(g.model)) models.emplace(g.model, resolve_model(GLINT_ASSETS_DIR, g.model, "model"));
@@ -245,9 +277,9 @@ int main(int argc, char** argv) {
     const Pose pose = pose_model(model);
     const ViewGeometry view{g.sun, g.obs, std::nullopt};
     const MaterialLibrary& lib = libs.at(g.materials);
-    const std::string key = key_of(g, ref_s, ref_seeds);
+    const std::string key = key_of(g, ref_s, ref_seeds, wrinkles);
     if (!cache.count(key)) {
-      const PathTracer pt(model, lib, ref_s);
+      const PathTracer pt(model, lib, ref_s, wrinkles);
       double s1 = 0, s2 = 0;
       for (int r = 0; r < ref_seeds; ++r) {
         const double I = pt.render(pose, view, static_cast<std::uint64_t>(1'000'000 + r), nullptr).bands[0].intensity_m2;
@@ -270,7 +302,7 @@ int main(int argc, char** argv) {
     Row row{g.name, g.goes8, g.materials, phase_deg(g), ref.rel_se, {}, {}, {}, {}, {}};
     if (!csv) std::printf("%-38s %6.1f %9.4g %7.2f |", g.name.c_str(), row.phase, ref.mean, 100 * ref.rel_se);
     for (const Mode& mode : modes) {
-      const PathTracer pt(model, lib, mode.s);
+      const PathTracer pt(model, lib, mode.s, wrinkles);
       double se2 = 0, rep2 = 0;
       const auto t0 = Clock::now();
       for (int k = 0; k < seeds; ++k) {  // epochs 0..seeds-1: independent scrambles

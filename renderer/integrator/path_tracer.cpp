@@ -9,6 +9,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "renderer/integrator/camera.hpp"
+#include "renderer/material/wrinkle_slopes.hpp"
 #include "renderer/sampling/sampler.hpp"
 #include "renderer/sampling/sincos.hpp"
 
@@ -18,6 +19,12 @@ namespace {
 
 constexpr int kReplicates = 8;  // independent streams of projected-area sampling: σ from their scatter
 constexpr int kChunk = 64;      // samples per parallel task of an area pass
+// Statistical wrinkles: the Sun's direct light at a wrinkled point is averaged over the normals
+// drawn at a 13-point Fibonacci lattice, shifted by the point's own 2D sample (Cranley–
+// Patterson): each lattice point is uniform, so the average is an unbiased estimate of the
+// wrinkle-averaged BRDF (wrinkle_averaged_brdf_cos), and one shadow ray serves all 13.
+constexpr int kWrinkleNormals = 13, kWrinkleLatticeGen = 8;
+constexpr std::uint32_t kWrinklePair = 2000;  // sample dimension pair (plus the depth)
 inline double power_heuristic(double a, double b) {
   const double a2 = a * a, b2 = b * b;
   return a2 / (a2 + b2);
@@ -82,6 +89,19 @@ struct Interaction {
   Vec3 wo_l;                           // wo in the shading frame
   const BxDF* bxdf;
   bool lobe_sample;                    // the BxDF uses the lobe-choice sample
+  // Statistical wrinkles (null: none, or explicit): the field's axes around the unperturbed
+  // shading normal (body frame), its rms slope, the lattice shift, the anisotropy tangent.
+  const MacroRoughness* wrinkles = nullptr;
+  double lobe_exponent = 0.0;
+  ShadingFrame wrinkle_axes;
+  Sample2 wrinkle_shift{0.0, 0.0};
+  Vec3 tangent;
+  /// The normal of slopes (su, sv); as in the explicit field, one facing away from wo falls
+  /// back to the unperturbed normal.
+  Vec3 wrinkle_normal(double su, double sv) const {
+    const Vec3 n = (wrinkle_axes.z - su * wrinkle_axes.x - sv * wrinkle_axes.y).normalized();
+    return n.dot(wo) > 0.0 ? n : wrinkle_axes.z;
+  }
 };
 
 struct AreaPass {
@@ -136,8 +156,10 @@ inline bool occluded(RTCScene scene, const Vec3& o, const Vec3& d) {
 
 }  // namespace
 
-PathTracer::PathTracer(const Model& model, const MaterialLibrary& library, const RenderSettings& settings)
-    : settings_(settings), model_(model), scene_(model), n_bands_(static_cast<int>(settings.bands.size())) {
+PathTracer::PathTracer(const Model& model, const MaterialLibrary& library, const RenderSettings& settings,
+                       WrinkleMode wrinkles)
+    : settings_(settings), model_(model), scene_(model), wrinkle_mode_(wrinkles),
+      n_bands_(static_cast<int>(settings.bands.size())) {
   validate_render_settings(settings_);
   std::vector<int> bands;
   for (const auto& b : settings_.bands) bands.push_back(band_index(b));
@@ -145,7 +167,8 @@ PathTracer::PathTracer(const Model& model, const MaterialLibrary& library, const
     const Material& m = library.get(model.materials[i], "model '" + model.name + "' material " + std::to_string(i));
     auto bxdf = m.make_bxdf(bands);
     const bool lobe_sample = bxdf->uses_lobe_sample();
-    materials_.push_back({std::move(bxdf), m.roughness, lobe_sample});
+    const double lobe = m.kind == Material::Kind::ashikhmin_shirley ? std::sqrt(m.nu * m.nv) : 0.0;
+    materials_.push_back({std::move(bxdf), m.roughness, lobe_sample, lobe});
   }
   triangles_ = part_triangles(model);
   for (const auto& part : scene_.parts()) {
@@ -156,7 +179,7 @@ PathTracer::PathTracer(const Model& model, const MaterialLibrary& library, const
 }
 
 bool PathTracer::interaction(const EpochContext& ctx, const Hit& h, const Vec3& org, const Vec3& dir,
-                             Interaction& it) const {
+                             const PixelSampler& ps, std::uint32_t wrinkle_pair, Interaction& it) const {
   const PartBVH& part = scene_.parts()[h.part];
   const TriangleInfo& tri = part.triangles[h.prim];
   const Eigen::Matrix3d& rot = ctx.posed->rotation(static_cast<int>(h.part));
@@ -176,14 +199,27 @@ bool PathTracer::interaction(const EpochContext& ctx, const Hit& h, const Vec3& 
     if ((rot * cand).dot(wo) > 0.0) n_part = cand, flat = false;
   }
   Vec3 n_shade = rot * n_part;
-  if (mat.roughness) {
+  it.wo = wo;
+  it.wrinkles = nullptr;
+  if (mat.roughness && mat.roughness->rms_slope > 0.0) {
     const ShadingFrame fp = flat ? facet_frames_[h.part][h.prim]
                                  : ShadingFrame::from_normal_tangent(n_part, Vec3::UnitX());
-    const Vec3 p_part = rot.transpose() * (p - ctx.posed->body_from_part(static_cast<int>(h.part)).translation());
-    const Vec3 ns = rot * mat.roughness->perturb(fp, p_part);
-    if (ns.dot(wo) > 0.0) n_shade = ns;
+    if (wrinkle_mode_ == WrinkleMode::statistical) {
+      it.wrinkles = &*mat.roughness;
+      it.lobe_exponent = mat.lobe_exponent;
+      it.wrinkle_axes = {rot * fp.x, rot * fp.y, n_shade};
+      it.wrinkle_shift = ps.get2d(wrinkle_pair);
+      it.tangent = rot.col(0);
+      // the path continues from one normal of the field's law
+      const double s = mat.roughness->rms_slope;
+      n_shade = it.wrinkle_normal(s * wrinkle_slope_quantile(it.wrinkle_shift.x),
+                                  s * wrinkle_slope_quantile(it.wrinkle_shift.y));
+    } else {
+      const Vec3 p_part = rot.transpose() * (p - ctx.posed->body_from_part(static_cast<int>(h.part)).translation());
+      const Vec3 ns = rot * mat.roughness->perturb(fp, p_part);
+      if (ns.dot(wo) > 0.0) n_shade = ns;
+    }
   }
-  it.wo = wo;
   it.ng = ng;
   it.p_off = p + ng * ctx.eps;
   it.frame = ShadingFrame::from_normal_tangent(n_shade, rot.col(0));
@@ -193,9 +229,78 @@ bool PathTracer::interaction(const EpochContext& ctx, const Hit& h, const Vec3& 
   return true;
 }
 
+namespace {
+
+using path_tracer_detail::Interaction;
+
+// Σ over the lattice of f(n(s)) cos θ_i(n(s)) · D(s)/q(s), divided by the lattice size: an
+// unbiased estimate of ∫ D(s) f cos ds. The slopes s are drawn from the defensive mixture
+// q = α·D + (1 − α)·G: G is the Gaussian approximation of D(s)·lobe(s), the lobe being the
+// glossy peak (n·h)^N ≈ exp(−N θ²/2) around the slope s_h that turns the normal onto the
+// half-vector of wo and the Sun's centre (slope width τ = (1 + |s_h|²)/√N), widened 1.5×;
+// α·D keeps the weight D/q ≤ 1/α wherever the lobe approximation is poor (diffuse parts,
+// grazing half-vectors). Off the specular direction, where only the tail of D lights the
+// observer, drawing from D alone would hit the lobe with a few normals in a thousand.
+Spectrum wrinkle_averaged_brdf_cos(const Interaction& it, const Vec3& wi, const Vec3& sun_centre) {
+  constexpr double kAlpha = 0.15;
+  const double sigma = it.wrinkles->rms_slope;
+  const Vec3 h = (it.wo + sun_centre).normalized();
+  const Vec3 hl = it.wrinkle_axes.to_local(h);
+  double mu_u = 0.0, mu_v = 0.0, sd = sigma, alpha = 1.0;
+  if (it.lobe_exponent > 0.0 && hl.z() > 0.1) {
+    const double shu = -hl.x() / hl.z(), shv = -hl.y() / hl.z();
+    const double tau = (1.0 + shu * shu + shv * shv) / std::sqrt(it.lobe_exponent);
+    const double k = sigma * sigma / (sigma * sigma + tau * tau);
+    mu_u = shu * k, mu_v = shv * k;
+    sd = 1.5 * std::sqrt(k) * tau;
+    alpha = kAlpha;
+  }
+  const double inv_sigma = 1.0 / sigma, g_norm = 1.0 / (2.0 * kPi * sd * sd);
+  Spectrum sum;
+  for (int m = 0; m < kWrinkleNormals; ++m) {
+    double u1 = it.wrinkle_shift.x + static_cast<double>(m) / kWrinkleNormals;
+    double u2 = it.wrinkle_shift.y + static_cast<double>((m * kWrinkleLatticeGen) % kWrinkleNormals) / kWrinkleNormals;
+    u1 -= std::floor(u1), u2 -= std::floor(u2);
+    double su, sv;
+    if (u1 < alpha) {  // from D
+      su = sigma * wrinkle_slope_quantile(u1 / alpha), sv = sigma * wrinkle_slope_quantile(u2);
+    } else {           // from G (Box–Muller)
+      const double r = sd * std::sqrt(-2.0 * std::log(std::max(1e-300, (u1 - alpha) / (1.0 - alpha))));
+      const SinCos a = sincos_turns(u2);
+      su = mu_u + r * a.c, sv = mu_v + r * a.s;
+    }
+    const double d = wrinkle_slope_density(su * inv_sigma) * wrinkle_slope_density(sv * inv_sigma) * inv_sigma * inv_sigma;
+    if (!(d > 0.0)) continue;
+    const double du = su - mu_u, dv = sv - mu_v;
+    const double g = alpha < 1.0 ? g_norm * std::exp(-(du * du + dv * dv) / (2.0 * sd * sd)) : 0.0;
+    const double weight = d / (alpha * d + (1.0 - alpha) * g);
+    const ShadingFrame fm = ShadingFrame::from_normal_tangent(it.wrinkle_normal(su, sv), it.tangent);
+    const Vec3 wi_m = fm.to_local(wi);
+    if (!(wi_m.z() > 0.0)) continue;
+    const Spectrum f = it.bxdf->f(fm.to_local(it.wo), wi_m);
+    if (f.is_black()) continue;
+    sum += f * static_cast<float>(wi_m.z() * weight);
+  }
+  return sum * static_cast<float>(1.0 / kWrinkleNormals);
+}
+
+}  // namespace
+
 Spectrum PathTracer::sample_ld_sun(const EpochContext& ctx, const Interaction& it, const Spectrum& beta,
                                    const Sample2& u, std::uint64_t& rays) const {
   const Vec3 wi = ctx.sun.sample(u.x, u.y);
+  if (it.wrinkles) {
+    // The wrinkle-averaged BRDF, ∫ D(s) f(n(s)) cos ds over the slope law D, by importance
+    // sampling over a shifted lattice, one shadow ray. No MIS: at a wrinkled point only
+    // next-event estimation finds the Sun (a BRDF-sampled ray from one normal would estimate
+    // another integrand); for lobes ≥ 2° wide against the 0.27° disk it is the better choice.
+    if (!(it.ng.dot(wi) > 0.0)) return Spectrum();
+    const Spectrum sum = wrinkle_averaged_brdf_cos(it, wi, ctx.sun.frame.z);
+    if (sum.is_black()) return Spectrum();
+    ++rays;
+    if (occluded(ctx.scene, it.p_off, wi)) return Spectrum();
+    return beta * sum * static_cast<float>(ctx.sun_radiance / ctx.sun.pdf);
+  }
   const Vec3 wi_l = it.frame.to_local(wi);
   if (!(it.ng.dot(wi) > 0.0 && wi_l.z() > 0.0)) return Spectrum();
   double pdf_b = 0.0;
@@ -236,7 +341,7 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
   bool have_hit = true;
   for (int depth = 0; have_hit; ++depth) {
     Interaction it;
-    if (!interaction(ctx, h, org, dir, it)) break;
+    if (!interaction(ctx, h, org, dir, ps, kWrinklePair + static_cast<std::uint32_t>(depth), it)) break;
     const BxDF& bxdf = *it.bxdf;
     const auto base = static_cast<std::uint32_t>(1 + 3 * depth);
 
@@ -255,7 +360,7 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     if (it.ng.dot(wi) <= 0.0) break;
     if (depth + 1 >= ctx.max_depth) {
       // No more surface interactions; only the direct Sun along this ray still counts.
-      if (ctx.sun.contains(wi)) {
+      if (!it.wrinkles && ctx.sun.contains(wi)) {
         double pdf = 0.0;
         const Spectrum f = bxdf.f_pdf(it.wo_l, *wi_l, pdf);
         ++rays;
@@ -272,7 +377,7 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     ++rays;
     have_hit = intersect(ctx.scene, org, dir, h);
     if (!have_hit) {
-      if (ctx.sun.contains(dir))
+      if (!it.wrinkles && ctx.sun.contains(dir))
         L += beta * static_cast<float>(ctx.sun_radiance * power_heuristic(prev_pdf, ctx.sun.pdf));
       break;
     }

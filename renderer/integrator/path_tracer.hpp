@@ -33,9 +33,19 @@ struct Hit;           // an Embree hit: distance, part, triangle, barycentrics
 struct AreaPass;      // one pass of projected-area sampling: allocation and sums
 }  // namespace path_tracer_detail
 
+/// How the wrinkle field (macro_roughness.hpp) is rendered. `statistical` (the default): as
+/// the field's distribution of normals over a large area (wrinkle_slopes.hpp), the Sun's
+/// direct light averaged over kWrinkleNormals normals per shading point — the wrinkles are
+/// sub-resolution for any observer of the disk-integrated intensity, and the pattern itself
+/// is an arbitrary realisation. `explicit_field`: the deterministic pattern at each point
+/// (images show it; the mean differs from the statistical one only by the pattern's
+/// finite-area fluctuation, tests/renderer/test_variance_wrinkles.cpp).
+enum class WrinkleMode { statistical, explicit_field };
+
 class PathTracer final : public RenderEngine {
  public:
-  PathTracer(const Model& model, const MaterialLibrary& materials, const RenderSettings& settings);
+  PathTracer(const Model& model, const MaterialLibrary& materials, const RenderSettings& settings,
+             WrinkleMode wrinkles = WrinkleMode::statistical);
   RenderResult render(const Pose& pose, const ViewGeometry& view, SampleKey key,
                       FrameImages* images) const override;
   const RenderSettings& settings() const override { return settings_; }
@@ -53,7 +63,9 @@ class PathTracer final : public RenderEngine {
   Spectrum li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, const Hit& first, const PixelSampler& ps,
                        std::uint64_t& rays) const;
   /// The shading point of hit `h` on the ray org + t dir; false for a back face (absorbs).
-  bool interaction(const EpochContext& ctx, const Hit& h, const Vec3& org, const Vec3& dir, Interaction& it) const;
+  /// ps.get2d(wrinkle_pair) places this point's statistical wrinkle normals (drawn only if needed).
+  bool interaction(const EpochContext& ctx, const Hit& h, const Vec3& org, const Vec3& dir, const PixelSampler& ps,
+                   std::uint32_t wrinkle_pair, Interaction& it) const;
   /// Next-event estimates (β × f × L cosθ / pdf) from the Sun's disk (MIS with BRDF sampling)
   /// and from the Earth (light sampling only), at sample dimension pair `base`.
   Spectrum sample_ld_sun(const EpochContext& ctx, const Interaction& it, const Spectrum& beta, const Sample2& u,
@@ -74,11 +86,13 @@ class PathTracer final : public RenderEngine {
     std::unique_ptr<BxDF> bxdf;
     std::optional<MacroRoughness> roughness;
     bool lobe_sample = true;  // bxdf->uses_lobe_sample(), read once
+    double lobe_exponent = 0;  // √(nu·nv) of a glossy lobe, 0 if none: where wrinkle normals are drawn
   };
   RenderSettings settings_;
   Model model_;  // frames the camera (OrthoCamera::fit), as every engine does
   SceneModel scene_;
   std::vector<MaterialInstance> materials_;  // by Model::materials index
+  WrinkleMode wrinkle_mode_;
   // per part, per triangle: the wrinkle field's tangent frame of the flat facet (part frame)
   std::vector<std::vector<ShadingFrame>> facet_frames_;
   std::vector<PartTriangles> triangles_;  // per part, for sampling the projected area

@@ -15,6 +15,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "renderer/integrator/make_render_engine.hpp"
+#include "renderer/integrator/path_tracer.hpp"
 #include "renderer/model/articulation.hpp"
 #include "renderer/raster/raster_engine.hpp"
 #include "renderer/scene/model_source.hpp"
@@ -50,7 +51,8 @@ Pair compare(const Model& m, const Pose& pose, const Eigen::Vector3d& sun, const
   const RenderSettings s = settings(res);
   const ViewGeometry view{sun.normalized(), obs.normalized(), std::nullopt};
   const RenderResult r = make_render_engine("raster", m, library(), s)->render(pose, view, 0, nullptr);
-  const RenderResult p = make_render_engine("pathtrace", m, library(), s)->render(pose, view, 0, nullptr);
+  // the raster shades the explicit wrinkle pattern per pixel: compare with the same wrinkles
+  const RenderResult p = PathTracer(m, library(), s, WrinkleMode::explicit_field).render(pose, view, 0, nullptr);
   return {r.bands[0].intensity_m2, p.bands[0].intensity_m2, p.bands[0].sigma_m2};
 }
 

@@ -3,13 +3,16 @@
 // and off the specular direction, with and without wrinkles. The reference is a deterministic
 // quadrature over the plate and the Sun's disk of the same BRDF and wrinkle field (no Monte
 // Carlo, so independent of the estimator judged); its own convergence is checked by halving
-// the grid. The adaptive mode either reaches its target or says it did not.
+// the grid. Both wrinkle treatments are judged, each against its own quadrature: the explicit
+// field over the plate, and the statistical one over the field's slope law (wrinkle_slopes.hpp).
+// The adaptive mode either reaches its target or says it did not.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
 #include "renderer/model/articulation.hpp"
 #include "renderer/integrator/path_tracer.hpp"
+#include "renderer/material/wrinkle_slopes.hpp"
 #include "scene_builders.hpp"
 
 using namespace glint::render;
@@ -25,8 +28,10 @@ Material glossy(bool wrinkles) {
 
 // I = ∫_plate (n·o) ∫_disk f(o, ω; n_shade(x)) (n_shade·ω) L_sun dω dA, midpoint rules on a
 // g × g grid of the plate (side s, centred, +z) and a polar grid of the Sun's disk. Direct
-// light only; the plate cannot see itself.
-double plate_reference(const Material& mat, double side, const Vec3& sun, const Vec3& obs, int g) {
+// light only; the plate cannot see itself. Statistical wrinkles: the same normal at every
+// point is replaced by the g × g midpoint grid over the slope law's quantiles (u, v).
+double plate_reference(const Material& mat, double side, const Vec3& sun, const Vec3& obs, int g,
+                       WrinkleMode mode = WrinkleMode::explicit_field) {
   const auto bxdf = mat.make_bxdf({band_index("V")});
   const ShadingFrame facet = ShadingFrame::from_normal_tangent(Vec3::UnitZ(), Vec3::UnitX());
   const ShadingFrame sun_frame = ShadingFrame::from_normal(sun);
@@ -48,7 +53,9 @@ double plate_reference(const Material& mat, double side, const Vec3& sun, const 
       const Vec3 p(-0.5 * side + (a + 0.5) * h, -0.5 * side + (b + 0.5) * h, 0.0);
       Vec3 n = Vec3::UnitZ();
       if (mat.roughness) {
-        const Vec3 ns = mat.roughness->perturb(facet, p);
+        const Vec3 ns = mode == WrinkleMode::explicit_field
+                            ? mat.roughness->perturb(facet, p)
+                            : statistical_wrinkle_normal(facet, mat.roughness->rms_slope, (a + 0.5) / g, (b + 0.5) / g);
         if (ns.dot(obs) > 0.0) n = ns;
       }
       const ShadingFrame f = ShadingFrame::from_normal_tangent(n, Vec3::UnitX());
@@ -95,7 +102,9 @@ TEST_CASE("reported σ matches the true error on plate glints, with and without 
   const std::vector<Geo> geos = {{"specular", sun, mirror},
                                  {"off-specular 6 deg", sun, dir_deg(36, 190)},
                                  {"off-specular 15 deg", sun, dir_deg(45, 190)}};
-  for (bool wrinkles : {false, true}) {
+  for (int variant = 0; variant < 3; ++variant) {  // smooth, explicit wrinkles, statistical wrinkles
+    const bool wrinkles = variant > 0;
+    const WrinkleMode mode = variant == 1 ? WrinkleMode::explicit_field : WrinkleMode::statistical;
     const Material mat = glossy(wrinkles);
     MaterialLibrary lib;
     Material named = mat;
@@ -106,12 +115,13 @@ TEST_CASE("reported σ matches the true error on plate glints, with and without 
     s.spp = 4;
     s.resolution = 24;
     s.max_depth = 1;
-    const auto engine = make_path_tracer(make_plate(2.0, "m"), lib, s);
+    const PathTracer engine(make_plate(2.0, "m"), lib, s, mode);
     for (const Geo& g : geos) {
-      const double ref = plate_reference(mat, 2.0, g.sun, g.obs, 500);
-      const double ref_coarse = plate_reference(mat, 2.0, g.sun, g.obs, 250);
-      const Calibration c = calibrate(*engine, g.sun, g.obs, ref, 48);
-      INFO((wrinkles ? "wrinkled " : "smooth ") << g.name << ": I_ref " << ref << " (coarse grid " << ref_coarse
+      const double ref = plate_reference(mat, 2.0, g.sun, g.obs, 500, mode);
+      const double ref_coarse = plate_reference(mat, 2.0, g.sun, g.obs, 250, mode);
+      const Calibration c = calibrate(engine, g.sun, g.obs, ref, 48);
+      INFO((variant == 0 ? "smooth " : variant == 1 ? "explicit wrinkles " : "statistical wrinkles ")
+           << g.name << ": I_ref " << ref << " (coarse grid " << ref_coarse
                                                << "), mean rel error " << c.mean_rel_error << " ± " << c.se_rel
                                                << ", true rms " << c.true_rel << ", reported " << c.reported_rel);
       CHECK(ref_coarse == Approx(ref).epsilon(0.003));                       // the quadrature has converged
@@ -143,7 +153,10 @@ TEST_CASE("adaptive mode reaches its target or flags that it did not", "[varianc
   const double ref = plate_reference(glossy(true), 2.0, sun, obs, 500);
   for (int max_spp : {4, 4096}) {
     s.max_spp = max_spp;
-    const auto engine = make_path_tracer(plate, lib, s);
+    // the explicit field: a sparkle field a 4-spp budget cannot resolve (statistical wrinkles
+    // reach 1% with a few samples, so could not show the flag)
+    const PathTracer pt(plate, lib, s, WrinkleMode::explicit_field);
+    const RenderEngine* engine = &pt;
     int missed = 0;
     double err2 = 0;
     const int seeds = 24;
