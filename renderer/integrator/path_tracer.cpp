@@ -25,6 +25,11 @@ constexpr int kChunk = 64;      // samples per parallel task of an area pass
 // wrinkle-averaged BRDF (wrinkle_averaged_brdf_cos), and one shadow ray serves all 13.
 constexpr int kWrinkleNormals = 13, kWrinkleLatticeGen = 8;
 constexpr std::uint32_t kWrinklePair = 2000;  // sample dimension pair (plus the depth)
+// Facet importance (ProjectedArea::set_importance): every triangle keeps at least this share
+// of the part's mean guessed radiance, so shadowed or interreflection-lit facets keep samples
+// (half the samples by area; 0.25 was measured worse where interreflections carry a third of
+// the light, goes8 random 7 in bench_variance).
+constexpr double kImportanceFloor = 1.0;
 inline double power_heuristic(double a, double b) {
   const double a2 = a * a, b2 = b * b;
   return a2 / (a2 + b2);
@@ -434,7 +439,7 @@ void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& ca
         // The sample counts only if its point is the first surface the observer sees there.
         if (intersect(ctx.scene, org, dir, h) &&
             ((h.part == static_cast<unsigned>(t.part) && h.prim == pt.prim) || std::abs(h.t - t_expect) <= tol))
-          L = li_from_hit(ctx, org, dir, h, ps, rays);
+          L = li_from_hit(ctx, org, dir, h, ps, rays) * static_cast<float>(pt.weight);
         for (int b = 0; b < nb; ++b) {
           acc[2 * b] += L[b];
           acc[2 * b + 1] += static_cast<double>(L[b]) * L[b];
@@ -461,6 +466,65 @@ void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& ca
       out.sum2[static_cast<size_t>(t.part) * nb + b] += task_sum[(ti * nb + b) * 2 + 1];
     }
     out.rays += task_rays[ti];
+  }
+}
+
+void PathTracer::set_facet_importance(const PosedScene& posed, const Vec3& obs_dir, const Vec3& sun_dir,
+                                      ProjectedArea& area) const {
+  // L̂ of a triangle: its unshadowed direct light toward the observer, f · cos θ_i at the Sun's
+  // centre for its flat normal, or the mean over its three vertex normals; wrinkled: averaged
+  // over the slope law (a fixed lattice). Only a guess (sampling stays unbiased for any L̂),
+  // but the closer to the truth, the more evenly the samples carry the intensity.
+  const double sin_sun = std::sin(kSunAngularRadiusRad);
+  std::vector<double> l_hat;
+  for (int p = 0; p < area.parts(); ++p) {
+    if (!(area.area_m2(p) > 0.0)) continue;
+    const PartBVH& part = scene_.parts()[static_cast<size_t>(p)];
+    const PartTriangles& pt = triangles_[static_cast<size_t>(p)];
+    const Eigen::Matrix3d& rot = posed.rotation(p);
+    l_hat.assign(pt.prim.size(), 0.0);
+    for (size_t i = 0; i < pt.prim.size(); ++i) {
+      const unsigned prim = pt.prim[i];
+      const TriangleInfo& tri = part.triangles[prim];
+      const Vec3 ng = rot * tri.normal_part.cast<double>();
+      if (ng.dot(obs_dir) <= 0.0 || ng.dot(sun_dir) <= -sin_sun) continue;
+      const MaterialInstance& mat = materials_[tri.material];
+      const bool wrinkled = mat.roughness && mat.roughness->rms_slope > 0.0 && wrinkle_mode_ == WrinkleMode::statistical;
+      auto value = [&](const Vec3& n_part) {
+        const Vec3 n = rot * n_part;
+        if (n.dot(obs_dir) <= 0.0) return 0.0;
+        Spectrum f;
+        if (wrinkled) {
+          Interaction it;
+          const ShadingFrame fp = ShadingFrame::from_normal_tangent(n_part, Vec3::UnitX());
+          it.wo = obs_dir;
+          it.bxdf = mat.bxdf.get();
+          it.wrinkles = &*mat.roughness;
+          it.lobe_exponent = mat.lobe_exponent;
+          it.wrinkle_axes = {rot * fp.x, rot * fp.y, n};
+          it.wrinkle_shift = {0.5 / kWrinkleNormals, 0.5};
+          it.tangent = rot.col(0);
+          f = wrinkle_averaged_brdf_cos(it, sun_dir, sun_dir);
+        } else {
+          const ShadingFrame fr = ShadingFrame::from_normal_tangent(n, rot.col(0));
+          const Vec3 wi = fr.to_local(sun_dir);
+          if (wi.z() > 0.0) f = mat.bxdf->f(fr.to_local(obs_dir), wi) * static_cast<float>(wi.z());
+        }
+        double m = 0.0;
+        for (int b = 0; b < n_bands_; ++b) m = std::max(m, static_cast<double>(f[b]));
+        return m;
+      };
+      if (part.normals.empty()) {
+        l_hat[i] = value(tri.normal_part.cast<double>());
+      } else {
+        const auto& ix = part.indices[prim];
+        for (int k = 0; k < 3; ++k) {
+          const Vec3 nv = part.normals[ix[static_cast<size_t>(k)]].cast<double>().normalized();
+          l_hat[i] += value((rot * nv).dot(obs_dir) > 0.0 ? nv : tri.normal_part.cast<double>()) / 3.0;
+        }
+      }
+    }
+    area.set_importance(p, l_hat, kImportanceFloor);
   }
 }
 
@@ -509,18 +573,26 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
   // pass makes the estimate, which is therefore unbiased (its allocation does not depend on
   // its own samples). If its σ still exceeds the target, the result says so
   // (noise_target_missed) instead of looking converged.
-  const ProjectedArea area(triangles_, posed, obs_dir);
+  ProjectedArea area(triangles_, posed, obs_dir);
   const int nb = n_bands_, np = area.parts();
+  set_facet_importance(posed, obs_dir, sun_dir, area);
   const double a_total = area.total_m2();
+  double guess_total = 0.0;
+  for (int p = 0; p < np; ++p) guess_total += area.guessed_intensity(p);
   const int W = cam.width, H = cam.height;
   const double n_budget = static_cast<double>(settings_.spp) * W * H;
   AreaPass pass_data;
   pass_data.n.assign(static_cast<size_t>(np), 0);
+  // The first pass's budget: half by projected area (every part, lit or not, for the light it
+  // receives by interreflection), half by the guessed direct intensity.
   if (a_total > 0.0)
     for (int p = 0; p < np; ++p)
-      if (area.area_m2(p) > 0.0)
-        pass_data.n[static_cast<size_t>(p)] = static_cast<std::uint32_t>(
-            std::max(1.0, std::ceil(n_budget * area.area_m2(p) / a_total / kReplicates)));
+      if (area.area_m2(p) > 0.0) {
+        const double share = guess_total > 0.0 ? 0.5 * area.area_m2(p) / a_total + 0.5 * area.guessed_intensity(p) / guess_total
+                                               : area.area_m2(p) / a_total;
+        pass_data.n[static_cast<size_t>(p)] =
+            static_cast<std::uint32_t>(std::max(1.0, std::ceil(n_budget * share / kReplicates)));
+      }
 
   RenderResult result;
   result.bands.resize(static_cast<size_t>(nb));

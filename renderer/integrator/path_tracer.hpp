@@ -78,6 +78,9 @@ class PathTracer final : public RenderEngine {
   void render_area_pass(const EpochContext& ctx, const OrthoCamera& cam, const ProjectedArea& area,
                         SampleKey sample_key, int pass, AreaPass& out) const;
 
+  /// Per part, the triangles' guessed unshadowed direct radiance as the area sampler's importance.
+  void set_facet_importance(const PosedScene& posed, const Vec3& obs_dir, const Vec3& sun_dir, ProjectedArea& area) const;
+
   /// Radiance, variance and sample-count images splatted from an area pass's samples.
   void export_area_images(const AreaPass& pass, const ProjectedArea& area, const OrthoCamera& cam,
                           FrameImages& out) const;

@@ -52,7 +52,8 @@ std::vector<PartTriangles> part_triangles(const Model& model) {
 
 ProjectedArea::ProjectedArea(const std::vector<PartTriangles>& parts, const PosedScene& posed,
                              const Eigen::Vector3d& obs_dir)
-    : parts_(&parts), posed_(&posed), cdf_(parts.size()) {
+    : parts_(&parts), posed_(&posed), cdf_(parts.size()), sampling_cdf_(parts.size()), weight_(parts.size()),
+      guess_(parts.size(), 0.0) {
   for (size_t p = 0; p < parts.size(); ++p) {
     const Eigen::Vector3f o_part = (posed.rotation(static_cast<int>(p)).transpose() * obs_dir).cast<float>();
     const PartTriangles& t = parts[p];
@@ -72,8 +73,32 @@ double ProjectedArea::total_m2() const {
   return a;
 }
 
+void ProjectedArea::set_importance(int part, const std::vector<double>& l_hat, double defensive) {
+  const auto p = static_cast<size_t>(part);
+  const std::vector<double>& c = cdf_[p];
+  double guess = 0.0;
+  for (size_t i = 0; i < c.size(); ++i) guess += (c[i] - (i ? c[i - 1] : 0.0)) * l_hat[i];
+  guess_[p] = guess;
+  sampling_cdf_[p].clear();
+  weight_[p].clear();
+  if (c.empty() || !(guess > 0.0) || !(c.back() > 0.0)) return;
+  const double l_mean = guess / c.back(), floor = defensive * l_mean;
+  std::vector<double>& s = sampling_cdf_[p];
+  std::vector<double>& w = weight_[p];
+  s.resize(c.size());
+  w.resize(c.size());
+  double acc = 0.0;
+  for (size_t i = 0; i < c.size(); ++i) {
+    acc += (c[i] - (i ? c[i - 1] : 0.0)) * (l_hat[i] + floor);
+    s[i] = acc;
+  }
+  // weight = (A⊥_i / A) / (q_i / Q) = Q / (A (L̂_i + floor))
+  for (size_t i = 0; i < c.size(); ++i) w[i] = acc / (c.back() * (l_hat[i] + floor));
+}
+
 ProjectedArea::Point ProjectedArea::sample(int part, double u1, double u2) const {
-  const std::vector<double>& c = cdf_[static_cast<size_t>(part)];
+  const bool importance = !sampling_cdf_[static_cast<size_t>(part)].empty();
+  const std::vector<double>& c = importance ? sampling_cdf_[static_cast<size_t>(part)] : cdf_[static_cast<size_t>(part)];
   const double target = u1 * c.back();
   // first triangle whose cumulative area exceeds the target (never a zero-area one)
   const size_t i = std::min<size_t>(static_cast<size_t>(std::upper_bound(c.begin(), c.end(), target) - c.begin()),
@@ -84,7 +109,7 @@ ProjectedArea::Point ProjectedArea::sample(int part, double u1, double u2) const
   const PartTriangles& t = (*parts_)[static_cast<size_t>(part)];
   const Eigen::Vector3d x_part = t.p0[i].cast<double>() + s * (1.0 - u2) * t.e1[i].cast<double>() +
                                  s * u2 * t.e2[i].cast<double>();
-  return {posed_->body_from_part(part) * x_part, t.prim[i]};
+  return {posed_->body_from_part(part) * x_part, t.prim[i], importance ? weight_[static_cast<size_t>(part)][i] : 1.0};
 }
 
 }  // namespace glint::render

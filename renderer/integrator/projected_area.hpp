@@ -35,19 +35,33 @@ class ProjectedArea {
   double area_m2(int part) const { return cdf_[static_cast<size_t>(part)].empty() ? 0.0 : cdf_[static_cast<size_t>(part)].back(); }
   double total_m2() const;
 
+  /// Importance over the triangles of `part` (in PartTriangles order): afterwards triangle i
+  /// is drawn with probability ∝ A⊥_i (L̂_i + defensive · L̄), L̄ the area-weighted mean of
+  /// L̂, instead of ∝ A⊥_i. L̂_i ≥ 0 is a guess of the radiance on triangle i (its unshadowed
+  /// direct light): bright facets get the samples, and each sample carries the weight that
+  /// keeps the estimate unbiased whatever the guess (Point::weight). All L̂ zero: unchanged.
+  void set_importance(int part, const std::vector<double>& l_hat, double defensive);
+  /// Σ A⊥_i L̂_i of the part (0 without importance): its unshadowed direct intensity guess.
+  double guessed_intensity(int part) const { return guess_[static_cast<size_t>(part)]; }
+
   struct Point {
     Eigen::Vector3d x_body;  ///< [m]
     unsigned prim;           ///< triangle index in the part's mesh
+    double weight;           ///< density ratio (area density / sampling density): 1 without importance
   };
-  /// A point uniform in the projected area of `part` (area_m2(part) > 0); u1 picks the
-  /// triangle by its projected area and, rescaled, the first barycentric coordinate, so a
-  /// stratified (u1, u2) stays stratified over the part's surface.
+  /// A point of `part` (area_m2(part) > 0), uniform in projected area within its triangle; u1
+  /// picks the triangle (by projected area, or by importance) and, rescaled, the first
+  /// barycentric coordinate, so a stratified (u1, u2) stays stratified over the part's surface.
+  /// E[weight · g(point)] = mean of g over the part's projected area, for any g.
   Point sample(int part, double u1, double u2) const;
 
  private:
   const std::vector<PartTriangles>* parts_;
   const PosedScene* posed_;
   std::vector<std::vector<double>> cdf_;  // [part][triangle]: inclusive prefix sums of projected area
+  std::vector<std::vector<double>> sampling_cdf_;  // [part][triangle]: of importance; empty = cdf_
+  std::vector<std::vector<double>> weight_;        // [part][triangle]: density ratio
+  std::vector<double> guess_;
 };
 
 }  // namespace glint::render
