@@ -55,9 +55,6 @@ void validate_common_settings(const CommonRenderSettings& s) {
 
 void validate_path_trace_settings(const PathTraceSettings& s) {
   check_int(setting::spp, s.spp);
-  if (s.spp % 2 != 0)
-    throw InputError(ErrorCode::invalid_value, "spp", "expected an even integer ≥ 2 (samples alternate between two "
-                                             "independent sequences for the 1σ estimate), got " + std::to_string(s.spp));
   check_real(setting::target_noise, s.target_rel_noise);
   check_int(setting::max_spp, s.max_spp);
   if (s.target_rel_noise > 0.0 && s.max_spp < s.spp)

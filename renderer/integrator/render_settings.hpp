@@ -48,7 +48,7 @@ struct CommonRenderSettings {
 
 /// The path tracer's own fields; other engines ignore them.
 struct PathTraceSettings {
-  int spp = setting::spp.default_value;     ///< samples per pixel of the first pass (even, ≥ 2, for the 1σ estimate)
+  int spp = setting::spp.default_value;     ///< sample budget per framed pixel (of the first pass, if adaptive)
   double target_rel_noise = setting::target_noise.default_value;  ///< adaptive: stop when σ/I ≤ this in every band; 0 = off
   int max_spp = setting::max_spp.default_value;      ///< adaptive: sample budget per pixel
   int max_depth = setting::max_depth.default_value;  ///< surface interactions per path (1 = direct light only)
@@ -59,7 +59,7 @@ struct RenderSettings : CommonRenderSettings, PathTraceSettings {};
 
 /// Checks the common fields; InputError whose `where` is the table key ("bands", "resolution", ...).
 void validate_common_settings(const CommonRenderSettings& settings);
-/// Checks the path tracer's fields (spp even, max_spp ≥ spp when adaptive, ...), same convention.
+/// Checks the path tracer's fields (ranges, max_spp ≥ spp when adaptive, ...), same convention.
 void validate_path_trace_settings(const PathTraceSettings& settings);
 /// Both of the above.
 void validate_render_settings(const RenderSettings& settings);

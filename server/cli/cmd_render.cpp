@@ -121,6 +121,11 @@ json summary(const std::string& engine, const std::string& model, const RenderSe
   out["frame_area_m2"] = r.frame_area_m2;
   out["rays"] = r.rays;
   out["seed"] = seed;
+  // adaptive mode that ended above its target in some band: the σ is honest, the target unmet
+  out["noise_target_missed"] = r.noise_target_missed;
+  if (r.noise_target_missed)
+    std::cerr << "glint render: warning: noise_target_missed: the adaptive render stopped (max_spp " << s.max_spp
+              << ") above the target relative noise " << s.target_rel_noise << "; the reported sigma is the achieved one\n";
   return out;
 }
 

@@ -64,7 +64,6 @@ cases = {
     "tle_eccentricity_letters": (edit(["orbit", "tle"], [L1, L2[:26] + "00x2807" + L2[33:]]), "/orbit/tle"),
     "unknown_site": (edit(["observer"], {"site": "Atlantis"}), "/observer/site"),
     "unknown_band": (edit(["render", "bands"], ["V", "Q"]), "/render/bands/1"),
-    "spp_odd": (edit(["render", "spp"], 5), "/render/spp"),
     "unknown_model": (edit(["object", "model"], "hubble"), "/object/model"),
     "unknown_joint": (edit(["object", "articulation"], {"wing": {"law": "sun_tracking"}}), "/object/articulation/wing"),
     "attitude_missing_omega": (edit(["attitude"], {"model": "torque_free", "q0": [1, 0, 0, 0]}), "/attitude"),

@@ -69,7 +69,7 @@ bad "malformed direction" --obs-dir --model builtin:sphere --sun-dir 0,0,1 --obs
 bad "unknown band" --bands "${base[@]}" --bands V,Q
 bad "zero resolution" --resolution "${base[@]}" --resolution 0
 bad "zero spp" --spp "${base[@]}" --spp 0
-bad "odd spp" --spp "${base[@]}" --spp 3
+bad "spp below 2" --spp "${base[@]}" --spp 1
 bad "negative target noise" --target-noise "${base[@]}" --target-noise -1
 bad "unknown model" --model --model builtin:teapot --sun-dir 0,0,1 --obs-dir 0,1,1
 bad "unknown joint" --articulation --model goes8 --sun-dir 0,0,1 --obs-dir 0,1,1 --articulation nojoint=3

@@ -170,7 +170,7 @@ TEST_CASE("bad settings and views are InputErrors naming the field", "[input]") 
   expect(s, "bands");
   s = ok, s.spp = 0;
   expect(s, "spp");
-  s = ok, s.spp = 3;
+  s = ok, s.spp = 1;
   expect(s, "spp");
   s = ok, s.resolution = 0;
   expect(s, "resolution");
