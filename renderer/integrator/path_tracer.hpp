@@ -90,6 +90,7 @@ class PathTracer final : public RenderEngine {
     std::optional<MacroRoughness> roughness;
     bool lobe_sample = true;  // bxdf->uses_lobe_sample(), read once
     double lobe_exponent = 0;  // √(nu·nv) of a glossy lobe, 0 if none: where wrinkle normals are drawn
+    bool isotropic = true;     // f does not depend on the tangent: any frame about the normal will do
   };
   RenderSettings settings_;
   Model model_;  // frames the camera (OrthoCamera::fit), as every engine does

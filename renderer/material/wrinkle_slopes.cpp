@@ -10,7 +10,7 @@ namespace glint::render {
 
 namespace {
 
-constexpr int kCosBins = 512;  // bins of cos φ on [−1, 1]; X's bin is then 1/512 (σ·X: < 2·10⁻⁴ in slope)
+constexpr int kCosBins = 256;  // bins of cos φ on [−1, 1]; X's bin is then 1/256 (σ·X: < 4·10⁻⁴ in slope)
 
 // Probability mass of a sum of `n` cosines on bins of width 2/kCosBins centred at
 // −n + (i + ½)·2/kCosBins … : convolution of bin masses (the bin-centre sum lands on a

@@ -7,7 +7,7 @@
 // incommensurate), and the two components use disjoint waves, so (s_u, s_v) are independent
 // with the same law. X has unit variance and kurtosis 3 − 3/16 (a slightly short-tailed
 // Gaussian, bounded by |X| ≤ 4). Its law is computed once from the exact one (the arcsine law
-// of cos φ, binned at 1/256, convolved with itself three times): a histogram of bin 1/512 in
+// of cos φ, binned at 1/128, convolved with itself three times): a histogram of bin 1/256 in
 // X, whose quantile function and density below are exact for each other.
 #include "renderer/material/frame.hpp"
 
