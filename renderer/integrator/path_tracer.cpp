@@ -666,13 +666,23 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
     }
     if (!(wsum > 0.0)) break;  // nothing lit at all: the pilot is the answer (σ = 0)
     // N from σ_rel² = (Σw)²/N (Neyman, i.i.d.) times the pilot's measured QMC gain
-    // (replicate σ² / i.i.d. σ², floored at 0.1 against a lucky pilot), 30% margin.
+    // (replicate σ² / i.i.d. σ², floored at 0.1 against a lucky pilot), with a margin of 2
+    // (the 8-replicate σ scatters by ~27%, so aiming at the target itself would miss it on
+    // half the epochs), and never fewer paths than the pilot: only the final pass makes the
+    // estimate, which must not be worse than the pilot's own.
     const double gain = std::clamp(var_iid > 0.0 ? var_rep / var_iid : 1.0, 0.1, 1.0);
-    double n_final = 1.3 * gain * std::pow(wsum / settings_.target_rel_noise, 2);
+    double n_pilot = 0.0;
+    for (int p = 0; p < np; ++p) n_pilot += static_cast<double>(pass_data.n[static_cast<size_t>(p)]) * kReplicates;
+    double n_final = std::max(2.0 * gain * std::pow(wsum / settings_.target_rel_noise, 2), n_pilot);
     n_final = std::min(n_final, static_cast<double>(settings_.max_spp) * W * H);
+    // Spread: 70% by Neyman, 30% as the pilot was spread (by area and guessed intensity), so a
+    // part whose pilot σ came out small by chance is not starved.
+    std::vector<double> pilot_share(static_cast<size_t>(np), 0.0);
+    for (int p = 0; p < np; ++p)
+      pilot_share[static_cast<size_t>(p)] = static_cast<double>(pass_data.n[static_cast<size_t>(p)]) * kReplicates / n_pilot;
     for (int p = 0; p < np; ++p) {
       if (!(area.area_m2(p) > 0.0)) continue;
-      const double share = 0.9 * w[static_cast<size_t>(p)] / wsum + 0.1 * area.area_m2(p) / a_total;
+      const double share = 0.7 * w[static_cast<size_t>(p)] / wsum + 0.3 * pilot_share[static_cast<size_t>(p)];
       pass_data.n[static_cast<size_t>(p)] =
           static_cast<std::uint32_t>(std::max(2.0, std::ceil(n_final * share / kReplicates)));
     }
