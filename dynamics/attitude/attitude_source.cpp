@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "dynamics/core/error.hpp"
+#include "dynamics/util/input_file.hpp"
 
 namespace glint {
 
@@ -37,6 +38,7 @@ TabulatedSource::TabulatedSource(std::vector<Epoch> epochs, std::vector<Eigen::Q
 }
 
 std::shared_ptr<TabulatedSource> TabulatedSource::load_csv(const std::string& path) {
+  check_input_file(path, path, "attitude table");
   std::ifstream in(path);
   if (!in) throw InputError("missing_file", path, "cannot open attitude table");
   std::string line;

@@ -149,7 +149,12 @@ TorqueFreeSolution::TorqueFreeSolution(const RigidBody& body, const Eigen::Quate
   i3_ = body.i_long();
   const double il = i3_, ii = i1_, is = i2_;
 
-  const bool uniform = hB.cross(omega0_B).norm() <= kUniformTol * h_ * omega0_B.norm();
+  // Uniform rotation only about a stable axis: ω along the intermediate axis (distinct from
+  // the others) is an unstable equilibrium that flips within minutes at any real offset, so it
+  // goes on to the separatrix refusal below (issue #11, item 14).
+  const bool intermediate_distinct = ii - il > kSeparatrixTol * ii && is - ii > kSeparatrixTol * ii;
+  const bool about_intermediate = intermediate_distinct && std::abs(i_d_ - ii) <= kSeparatrixTol * ii;
+  const bool uniform = !about_intermediate && hB.cross(omega0_B).norm() <= kUniformTol * h_ * omega0_B.norm();
   if (uniform) {
     mode_ = TumbleMode::uniform;
     const bool lam = i_d_ < ii;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "dynamics/core/error.hpp"
+#include "dynamics/util/input_file.hpp"
 #include "dynamics/time/time_scales.hpp"
 
 namespace glint {
@@ -46,6 +47,7 @@ bool host_little_endian() {
 }  // namespace
 
 SpkKernel::SpkKernel(const std::string& path) : path_(path) {
+  check_input_file(path, path, "SPK kernel", kMaxBinaryFileBytes);
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError("file_not_found", path, "cannot open the SPK kernel");
   bytes_.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());

@@ -11,6 +11,7 @@
 #include "dynamics/core/error.hpp"
 #include "dynamics/frames/frames.hpp"
 #include "dynamics/util/json_reader.hpp"
+#include "dynamics/util/json_parse.hpp"
 
 namespace glint {
 namespace {
@@ -29,14 +30,7 @@ struct NamedSite {
 
 std::vector<NamedSite> read_sites(const std::string& assets_dir) {
   const std::string path = assets_dir + "/sites.json";
-  std::ifstream f(path);
-  if (!f) throw InputError("file_not_found", path, "cannot open the site list");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(f);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError("invalid_json", path, e.what());
-  }
+  const nlohmann::json j = parse_json_file(path, "site list");
   JsonReader root(j, "");
   root.get_string("about");
   const auto& arr = root.raw("sites");

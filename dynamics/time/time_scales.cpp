@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "dynamics/core/error.hpp"
+#include "dynamics/util/input_file.hpp"
 
 namespace glint {
 namespace {
@@ -41,6 +42,7 @@ EopTable::EopTable(std::vector<EopRecord> r) : records_(std::move(r)) {
 }
 
 EopTable EopTable::from_file(const std::string& path) {
+  check_input_file(path, path, "EOP table");
   std::ifstream f(path);
   if (!f) throw InputError("file_not_found", path, "cannot open the EOP table");
   std::vector<EopRecord> recs;

@@ -108,10 +108,26 @@ std::int64_t JsonReader::get_int(const std::string& key, std::int64_t min, std::
   const auto& v = need(key);
   if (!v.is_number_integer())
     fail(key, "wrong_type", "expected an integer, found " + json_excerpt(v));
-  std::int64_t i = v.is_number_unsigned() ? static_cast<std::int64_t>(std::min<std::uint64_t>(v.get<std::uint64_t>(), INT64_MAX)) : v.get<std::int64_t>();
+  // An unsigned literal above INT64_MAX is out of range, not clamped (issue #11, item 16).
+  if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))
+    fail(key, "out_of_range", "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], found " + json_excerpt(v));
+  const std::int64_t i = v.get<std::int64_t>();
   if (i < min || i > max)
     fail(key, "out_of_range", "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], found " + json_excerpt(v));
   return i;
+}
+
+std::uint64_t JsonReader::get_uint64(const std::string& key) {
+  const auto& v = need(key);
+  if (!v.is_number_integer() || (!v.is_number_unsigned() && v.get<std::int64_t>() < 0))
+    fail(key, v.is_number_integer() ? "out_of_range" : "wrong_type",
+         "expected an integer in [0, 18446744073709551615], found " + json_excerpt(v));
+  return v.get<std::uint64_t>();
+}
+
+std::optional<std::uint64_t> JsonReader::opt_uint64(const std::string& key) {
+  if (!has(key)) return std::nullopt;
+  return get_uint64(key);
 }
 
 std::optional<std::int64_t> JsonReader::opt_int(const std::string& key, std::int64_t min, std::int64_t max) {

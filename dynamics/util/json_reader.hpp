@@ -47,6 +47,9 @@ class JsonReader {
   double get_number_or(const std::string& key, double fallback, Range range = {});
   std::int64_t get_int(const std::string& key, std::int64_t min, std::int64_t max);
   std::optional<std::int64_t> opt_int(const std::string& key, std::int64_t min, std::int64_t max);
+  /// The full unsigned 64-bit range (seeds); negative or fractional values are errors.
+  std::uint64_t get_uint64(const std::string& key);
+  std::optional<std::uint64_t> opt_uint64(const std::string& key);
   bool get_bool_or(const std::string& key, bool fallback);
   std::vector<double> get_numbers(const std::string& key, size_t count, Range range = {});
   std::optional<std::vector<double>> opt_numbers(const std::string& key, size_t count, Range range = {});

@@ -8,6 +8,7 @@
 #include "dynamics/util/json_reader.hpp"
 #include "renderer/material/ashikhmin_shirley.hpp"
 #include "renderer/material/lambert.hpp"
+#include "dynamics/util/json_parse.hpp"
 
 namespace glint::render {
 
@@ -59,14 +60,7 @@ Material Material::ashikhmin_shirley(std::string name, double rd, double rs, dou
 }
 
 Material MaterialLibrary::load_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("file_not_found", path, "cannot open material file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError("invalid_json", path, std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = parse_json_file(path, "material file");
   require_object(j, path + "#");
   JsonReader r(j, path + "#");
   Material m;

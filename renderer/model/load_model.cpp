@@ -11,6 +11,8 @@
 #include <set>
 
 #include "dynamics/core/error.hpp"
+#include "dynamics/util/input_file.hpp"
+#include "dynamics/util/json_parse.hpp"
 #include "dynamics/util/json_reader.hpp"
 #include "renderer/model/facets.hpp"
 #include "renderer/model/mesh_check.hpp"
@@ -28,12 +30,12 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr const char* kFormat = "glint.model/1";
 
 json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("file_not_found", path, "model descriptor not found");
   try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError("invalid_json", path, std::string("not valid JSON: ") + e.what());
+    return parse_json_file(path, "model descriptor");
+  } catch (const InputError& e) {
+    // Strict-parse rejections carry only the JSON pointer: say which file.
+    if (e.where().rfind(path, 0) == 0) throw;
+    throw InputError(e.code(), path + "#" + e.where(), e.message());
   }
 }
 
@@ -107,7 +109,11 @@ void read_part(Model& model, JsonReader p, const std::string& dir, const std::ma
   part.parent_from_part_rest = placement(p);
   const std::string mesh_file = p.get_string("mesh");
   const bool file_normals = p.get_bool_or("file_normals", false);
-  ImportedMesh im = import_mesh((fs::path(dir) / mesh_file).string(), p.at("mesh"), file_normals);
+  // Mesh paths stay inside the model's folder (issue #11, item 23).
+  const fs::path mesh_rel = fs::path(mesh_file).lexically_normal();
+  if (mesh_file.empty() || mesh_rel.is_absolute() || (!mesh_rel.empty() && *mesh_rel.begin() == ".."))
+    p.fail("mesh", "path_outside_model", "expected a path inside the model's folder, found \"" + printable(mesh_file) + "\"");
+  ImportedMesh im = import_mesh((fs::path(dir) / mesh_rel).string(), p.at("mesh"), file_normals);
 
   // Group -> material: one material for the whole part, or a map over the file's groups.
   std::vector<int> group_material(im.groups.size(), -1);
@@ -375,7 +381,11 @@ std::vector<ModelSummary> list_models(const std::string& models_dir) {
         size_t i2 = i, j2 = j;
         while (i2 < a.size() && std::isdigit(static_cast<unsigned char>(a[i2]))) ++i2;
         while (j2 < b.size() && std::isdigit(static_cast<unsigned char>(b[j2]))) ++j2;
-        const long x = std::stol(a.substr(i, i2 - i)), y = std::stol(b.substr(j, j2 - j));
+        // Compare digit runs as numbers of any length (std::stol threw on 20 digits).
+        std::string x = a.substr(i, i2 - i), y = b.substr(j, j2 - j);
+        x.erase(0, std::min(x.find_first_not_of('0'), x.size()));
+        y.erase(0, std::min(y.find_first_not_of('0'), y.size()));
+        if (x.size() != y.size()) return x.size() < y.size();
         if (x != y) return x < y;
         i = i2, j = j2;
       } else {

@@ -4,16 +4,32 @@
 #include <map>
 #include <numeric>
 #include <unordered_map>
+#include <utility>
 
 namespace glint::render {
 
 namespace {
 
+// Iterative find with path halving and union by size: depth stays O(log n), so a
+// strip-ordered mesh of millions of triangles cannot overflow the stack (issue #11, item 2).
 struct UnionFind {
-  std::vector<int> p;
-  explicit UnionFind(size_t n) : p(n) { std::iota(p.begin(), p.end(), 0); }
-  int find(int x) { return p[x] == x ? x : p[x] = find(p[x]); }
-  void join(int a, int b) { p[find(a)] = find(b); }
+  std::vector<int> p, size;
+  explicit UnionFind(size_t n) : p(n), size(n, 1) { std::iota(p.begin(), p.end(), 0); }
+  int find(int x) {
+    while (p[x] != x) {
+      p[x] = p[p[x]];
+      x = p[x];
+    }
+    return x;
+  }
+  void join(int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return;
+    if (size[a] < size[b]) std::swap(a, b);
+    p[b] = a;
+    size[a] += size[b];
+  }
 };
 
 }  // namespace

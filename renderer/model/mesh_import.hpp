@@ -9,6 +9,9 @@
 
 namespace glint::render {
 
+/// Deepest node hierarchy a mesh file may have (docs/limits.md).
+inline constexpr std::size_t kMaxMeshNodeDepth = 1000;
+
 struct ImportedMesh {
   Mesh mesh;                         ///< material_of_triangle holds indices into `groups`
   std::vector<std::string> groups;   ///< group names in order of first appearance

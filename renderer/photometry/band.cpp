@@ -8,6 +8,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "dynamics/util/json_reader.hpp"
+#include "dynamics/util/json_parse.hpp"
 
 namespace glint::render {
 
@@ -64,14 +65,7 @@ double ExtinctionCurve::at(double lambda) const {
 
 BandTable load_band_table(const std::string& assets_dir) {
   const std::string path = assets_dir + "/bands/bands.json";
-  std::ifstream in(path);
-  if (!in) throw InputError("file_not_found", path, "cannot open the band table");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError("invalid_json", path, e.what());
-  }
+  const nlohmann::json j = parse_json_file(path, "band table");
   try {
     JsonReader root(j, "");
     root.raw("_comment");  // documentation only

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dynamics/core/error.hpp"
+#include "dynamics/util/input_file.hpp"
 #include "dynamics/core/log.hpp"
 #include "dynamics/geometry/geometry.hpp"
 #include "dynamics/orbit/orbit_propagator.hpp"
@@ -48,11 +49,7 @@ struct GeometryArgs {
 };
 
 std::string read_file(const std::string& path, const std::string& flag) {
-  std::ifstream f(path);
-  if (!f) throw InputError("file_not_found", flag, "cannot open '" + path + "'");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  return read_input_file(path, flag, "file");
 }
 
 Tle select_tle(const GeometryArgs& a) {

@@ -25,7 +25,7 @@ Command add_simulate_command(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("scenario", a->scenario, "Scenario JSON file (docs/scenario.md)")->required()->check(CLI::ExistingFile);
   sub->add_option("--out,-o", a->out, "Output folder")->capture_default_str();
   sub->add_option("--threads", a->threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
-  auto* seed = sub->add_option("--seed", a->seed, "Override the scenario's render seed");
+  auto* seed = sub->add_option("--seed", a->seed, "Override the scenario's render seed")->check(unsigned_64());
   auto run = [a, seed, &global]() {
     server::Scenario s = server::load_scenario_file(a->scenario);
     if (seed->count()) s.render.seed = a->seed, s.source["render"]["seed"] = a->seed;

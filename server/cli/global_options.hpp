@@ -22,7 +22,10 @@ void add_output_options(CLI::App& cmd, OutputOptions& opts, bool with_format = t
 /// --threads (0 = all cores) and --seed on a command that uses them.
 void add_compute_options(CLI::App& cmd, int& threads, std::uint64_t& seed);
 
-/// The assets folder: --assets, else $GLINT_ASSETS, else <source>/assets.
+/// Accepts exactly the decimal integers 0 … 2^64 − 1 (no sign, no wrap-around).
+CLI::Validator unsigned_64();
+
+/// The assets folder: --assets, else $GLINT_ASSETS, else <source>/assets; InputError if it is not a folder.
 std::string assets_dir(const GlobalOptions& global);
 
 }  // namespace glint::cli

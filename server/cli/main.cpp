@@ -3,17 +3,22 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <new>
 #include <vector>
 
 #include "dynamics/core/error.hpp"
 #include "dynamics/core/log.hpp"
+#include "dynamics/util/input_file.hpp"
 #include "glint/version.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/global_options.hpp"
+#include "server/cli/output_cleanup.hpp"
 
 int main(int argc, char** argv) {
   using namespace glint;
+  cli::install_signal_cleanup();  // SIGINT/SIGTERM/SIGHUP: remove temporary outputs, exit 130/143/129
   CLI::App app{"Glint: ray-traced photometric light curves of satellites and space debris"};
   app.set_version_flag("--version", std::string("glint ") + kVersion);
   app.require_subcommand(1);
@@ -44,13 +49,22 @@ int main(int argc, char** argv) {
     int rc = app.exit(e);  // prints help/version or the usage error
     return rc == 0 ? 0 : 2;
   } catch (const InputError& e) {
-    std::cerr << "glint: error: " << e.what() << "\n";
+    std::cerr << "glint: error: " << printable(e.what()) << "\n";
     return 2;
   } catch (const ComputeError& e) {
-    std::cerr << "glint: computation failed (" << e.code() << "): " << e.what() << "\n";
+    std::cerr << "glint: computation failed (" << e.code() << "): " << printable(e.what()) << "\n";
+    return 3;
+  } catch (const std::bad_alloc&) {
+    // Exhaustion is a resource limit of this machine, not a bug (issue #11, item 21).
+    std::cerr << "glint: computation failed (out_of_memory): not enough memory for this run; reduce its size "
+                 "(epochs, resolution, span) or see docs/limits.md\n";
+    return 3;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // The file system refused an operation on a user-given path (permissions, a file where a folder is needed).
+    std::cerr << "glint: computation failed (io_error): " << printable(e.what()) << "\n";
     return 3;
   } catch (const std::exception& e) {
-    std::cerr << "glint: internal error: " << e.what() << "\n";
+    std::cerr << "glint: internal error: " << printable(e.what()) << "\n";
     return 4;
   }
   return 0;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "dynamics/core/error.hpp"
+#include "dynamics/util/input_file.hpp"
 #include "server/output/lightcurve_row.hpp"
 
 namespace glint::server {
@@ -34,6 +35,7 @@ double parse_double(const std::string& cell, const std::string& where) {
 }  // namespace
 
 PlotSeries read_plot_series_csv(const std::string& path) {
+  check_input_file(path, path, "light curve");
   std::ifstream in(path);
   if (!in) throw InputError("file_not_found", path, "cannot open the light curve");
   std::string line;

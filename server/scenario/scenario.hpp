@@ -7,6 +7,8 @@
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
+#include "dynamics/util/json_parse.hpp"
+
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -104,8 +106,8 @@ struct Scenario {
 Scenario parse_scenario(const nlohmann::json& document);
 /// Reads a file (JSON syntax errors name line and column) and parses it.
 Scenario load_scenario_file(const std::string& path);
-/// Parses JSON text; syntax errors become InputError("invalid_json").
-nlohmann::json parse_json_text(const std::string& text, const std::string& origin);
+/// Strict JSON text parsing (depth limit, duplicate keys): dynamics/util/json_parse.hpp.
+using glint::parse_json_text;
 
 /// Upper bound on epochs in one scenario (memory and time guard; surveys split larger work).
 inline constexpr std::size_t kMaxEpochs = 10'000'000;

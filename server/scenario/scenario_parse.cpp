@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "dynamics/core/error.hpp"
+#include "dynamics/util/json_parse.hpp"
 #include "dynamics/util/json_reader.hpp"
 #include "server/scenario/scenario.hpp"
 
@@ -80,6 +81,31 @@ ObjectSpec parse_object(JsonReader r) {
   return o;
 }
 
+// A state vector must describe a bound two-body orbit that stays above the Earth's surface:
+// zero angular momentum (radial velocity) makes the Kepler solution degenerate, and an orbit
+// whose perigee is inside the Earth is not one Glint can observe (docs/scenario.md).
+void check_state_orbit(JsonReader& s, const Eigen::Vector3d& r, const Eigen::Vector3d& v) {
+  constexpr double kMuEarth = 3.986004418e14;      // m^3/s^2 (WGS 84 / EGM96)
+  constexpr double kEarthEquatorialR_m = 6378137.0;  // WGS 84
+  const double rn = r.norm(), vn = v.norm();
+  if (rn < kEarthEquatorialR_m)
+    s.fail("r_gcrs_m", "out_of_range", "position is inside the Earth (|r| = " + std::to_string(rn / 1e3) + " km < 6378.137 km); units are metres");
+  if (!(vn > 0.0)) s.fail("v_gcrs_mps", "out_of_range", "velocity must be non-zero; units are m/s");
+  const double h = r.cross(v).norm();
+  if (h < 1e-9 * rn * vn)
+    s.fail("v_gcrs_mps", "out_of_range", "velocity is parallel to the position (zero angular momentum): a radial trajectory is not an orbit");
+  const double energy = 0.5 * vn * vn - kMuEarth / rn;
+  if (energy >= 0.0)
+    s.fail("v_gcrs_mps", "out_of_range", "not a bound orbit: specific energy " + std::to_string(energy) +
+                                              " J/kg must be < 0 (|v| below escape speed " + std::to_string(std::sqrt(2 * kMuEarth / rn)) + " m/s)");
+  const double a = -kMuEarth / (2.0 * energy);
+  const double e = std::sqrt(std::max(0.0, 1.0 - h * h / (kMuEarth * a)));
+  const double perigee_m = a * (1.0 - e);
+  if (perigee_m < kEarthEquatorialR_m)
+    s.fail("v_gcrs_mps", "out_of_range", "the orbit's perigee (" + std::to_string(perigee_m / 1e3) +
+                                              " km from the centre) is below the Earth's surface (6378.137 km)");
+}
+
 OrbitSpec parse_orbit(JsonReader r) {
   OrbitSpec o;
   std::string kind = r.one_of({"tle", "state"});
@@ -95,8 +121,7 @@ OrbitSpec parse_orbit(JsonReader r) {
     auto vv = s.get_numbers("v_gcrs_mps", 3);
     o.r_gcrs_m = {rv[0], rv[1], rv[2]};
     o.v_gcrs_mps = {vv[0], vv[1], vv[2]};
-    if (o.r_gcrs_m.norm() < 6.3e6) s.fail("r_gcrs_m", "out_of_range", "position is inside the Earth (|r| < 6300 km); units are metres");
-    if (o.v_gcrs_mps.norm() <= 0.0) s.fail("v_gcrs_mps", "out_of_range", "velocity must be non-zero; units are m/s");
+    check_state_orbit(s, o.r_gcrs_m, o.v_gcrs_mps);
     s.finish();
   }
   r.finish();
@@ -183,7 +208,7 @@ RenderSpec parse_render(JsonReader r) {
     r.fail("max_spp", "inconsistent", "max_spp (" + std::to_string(s.max_spp) + ") must be >= spp (" + std::to_string(s.spp) + ")");
   s.max_depth = static_cast<int>(r.opt_int("max_depth", 1, 64).value_or(s.max_depth));
   s.resolution = static_cast<int>(r.opt_int("resolution", 4, 8192).value_or(s.resolution));
-  s.seed = static_cast<std::uint64_t>(r.opt_int("seed", 0, INT64_MAX).value_or(1));
+  s.seed = r.opt_uint64("seed").value_or(1);
   s.earthshine = r.get_bool_or("earthshine", false);
   s.earth_albedo = r.get_number_or("earth_albedo", s.earth_albedo, Range::closed(0.0, 1.0));
   r.finish();
@@ -231,31 +256,8 @@ Scenario parse_scenario(const nlohmann::json& doc) {
   return s;
 }
 
-nlohmann::json parse_json_text(const std::string& text, const std::string& origin) {
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // Translate the byte offset into line:column for people.
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
-    }
-    std::string what = e.what();
-    auto pos = what.find("syntax error");
-    throw InputError("invalid_json", origin + ":" + std::to_string(line) + ":" + std::to_string(col),
-                     "not valid JSON (" + (pos == std::string::npos ? what : what.substr(pos)) + ")");
-  } catch (const nlohmann::json::exception& e) {
-    // e.g. a number too large for a double (found by fuzzing: tests/fuzz/regressions/scenario/)
-    throw InputError("invalid_json", origin, std::string("not valid JSON (") + e.what() + ")");
-  }
-}
-
 Scenario load_scenario_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("file_not_found", path, "cannot open the scenario file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scenario(parse_json_text(ss.str(), path));
+  return parse_scenario(parse_json_file(path, "scenario file"));
 }
 
 }  // namespace glint::server

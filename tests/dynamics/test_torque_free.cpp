@@ -164,7 +164,6 @@ TEST_CASE("limiting cases give finite states that match numerical integration", 
   const L cases[] = {
       {"uniform about major axis", {30, 50, 80}, {0, 0, 0.2}},
       {"uniform about minor axis", {30, 50, 80}, {0.3, 0, 0}},
-      {"uniform about intermediate axis", {30, 50, 80}, {0, 0.25, 0}},
       {"axisymmetric I_i = I_s (prolate)", {30, 80, 80}, {0.1, 0.05, 0.07}},
       {"axisymmetric I_i = I_l (oblate)", {40, 40, 70}, {0.1, 0.05, 0.2}},
       {"sphere", {50, 50, 50}, {0.1, -0.2, 0.05}},
@@ -197,6 +196,21 @@ TEST_CASE("separatrix states and zero rates are refused with a clear error", "[t
   CHECK_THROWS_WITH(TorqueFreeSolution(body, Eigen::Quaterniond::Identity(), {w1, 0.01, w3}, "/attitude/omega0_radps"),
                     Catch::Contains("separatrix"));
   CHECK_THROWS_AS(TorqueFreeSolution(body, Eigen::Quaterniond::Identity(), {0, 0, 0}), InputError);
+  // Spin about the intermediate axis is an unstable equilibrium: exactly on it or 1e-9 rad off
+  // it (the true motion flips within ~400 s, checked below by integrating Euler's equations) is
+  // refused as near-separatrix, never reported as uniform rotation (issue #11, item 14).
+  CHECK_THROWS_WITH(TorqueFreeSolution(body, Eigen::Quaterniond::Identity(), {0, 0.25, 0}), Catch::Contains("separatrix"));
+  const Eigen::Vector3d off(0.25 * 1e-9, 0.25, 0.0);
+  CHECK_THROWS_WITH(TorqueFreeSolution(body, Eigen::Quaterniond::Identity(), off), Catch::Contains("separatrix"));
+  double min_w2 = 1.0;
+  std::vector<double> times;
+  for (double t = 5.0; t <= 600.0; t += 5.0) times.push_back(t);
+  testref::integrate_free(I, testref::pack(Eigen::Quaterniond::Identity(), off), times,
+                          [&](double, const testref::State& x) { min_w2 = std::min(min_w2, x[5] / 0.25); });
+  CHECK(min_w2 < 0.0);  // ω along b2 reverses sign: not uniform rotation
+  // Stable axes keep the uniform shortcut.
+  CHECK(TorqueFreeSolution(body, Eigen::Quaterniond::Identity(), {0, 0, 0.2}).mode() == TumbleMode::uniform);
+  CHECK(TorqueFreeSolution(body, Eigen::Quaterniond::Identity(), {0.3, 0, 0}).mode() == TumbleMode::uniform);
   // 1e-6 from the separatrix is served, and finite.
   const TorqueFreeSolution near(body, Eigen::Quaterniond::Identity(), {w1, 0.01, w3 * (1 + 1e-6)});
   CHECK(near.at(1e4).q_BN.coeffs().allFinite());
