@@ -4,6 +4,7 @@
 #include <boost/math/special_functions/jacobi_elliptic.hpp>
 
 #include <cmath>
+#include <cstdio>
 
 #include "dynamics/attitude/tumbling_elements.hpp"
 #include "dynamics/core/error.hpp"
@@ -261,6 +262,19 @@ std::vector<std::shared_ptr<const TorqueModel>> make_torques(const AttitudeConfi
   return t;
 }
 
+void check_dense_budget(const AttitudeConfig& cfg, double omega_radps, double span_s) {
+  if (cfg.model != "perturbed") return;
+  const double steps = estimate_dense_steps(cfg.integrator, omega_radps, span_s);
+  if (steps <= static_cast<double>(kMaxDenseSteps)) return;
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "a perturbed run over %.6g s at |omega| = %.6g rad/s needs about %.3g integrator steps of stored history "
+                "(~%.3g GB), over the dense-history budget of %zu steps (docs/limits.md); shorten the time span, loosen "
+                "the integrator tolerances, or use `glint attitude`, which streams",
+                span_s, omega_radps, steps, steps * 352e-9, kMaxDenseSteps);
+  throw InputError("budget_exceeded", cfg.pointer.empty() ? "/attitude" : cfg.pointer, buf);
+}
+
 std::shared_ptr<AttitudeSource> make_attitude_source(const AttitudeConfig& cfg, const RigidBody& body,
                                                      std::shared_ptr<const OrbitEnvironment> env, const Epoch& start,
                                                      double span_s, const std::vector<SrpFacet>& facets,
@@ -277,6 +291,7 @@ std::shared_ptr<AttitudeSource> make_attitude_source(const AttitudeConfig& cfg, 
   const std::string where = cfg.pointer + (cfg.initial.elements ? "/elements" : "/omega0_radps");
   if (cfg.model == "torque_free")
     return std::make_shared<TorqueFreeSource>(TorqueFreeSolution(body, init.q0_BN, init.omega0_B_radps, where), start);
+  check_dense_budget(cfg, init.omega0_B_radps.norm(), span_s);
   AttitudePropagator prop(body, make_torques(cfg, body, start, span_s, facets, assets_dir), cfg.dissipation, cfg.integrator, env, start);
   PropagatorState x0;
   x0.q_BN = init.q0_BN;

@@ -67,6 +67,9 @@ Eigen::Matrix3d parse_matrix3(const nlohmann::json& value, const std::string& po
 InitialAttitude resolve_elements(const TumblingElementsInput& el, const RigidBody& body, const OrbitEnvironment* env,
                                  const Epoch& start);
 
+/// Refuses (InputError "budget_exceeded" at cfg.pointer) a perturbed run whose stored dense
+/// history would exceed kMaxDenseSteps (docs/limits.md); no-op for other models.
+void check_dense_budget(const AttitudeConfig& cfg, double omega_radps, double span_s);
 /// Builds the source. For "perturbed" the propagation runs here over [start, start + span_s].
 /// Geopotential and IGRF files are read from `assets_dir`. `progress` gets the propagated time.
 std::shared_ptr<AttitudeSource> make_attitude_source(const AttitudeConfig& cfg, const RigidBody& body,

@@ -60,6 +60,8 @@ class TabulatedSource : public AttitudeSource {
   static std::shared_ptr<TabulatedSource> load_csv(const std::string& path);
   TabulatedSource(std::vector<Epoch> epochs, std::vector<Eigen::Quaterniond> q, std::vector<Eigen::Vector3d> omega);
   AttitudeState at(const Epoch& t) const override;
+  const Epoch& first_epoch() const { return t_.front(); }
+  const Epoch& last_epoch() const { return t_.back(); }
 
  private:
   std::vector<Epoch> t_;

@@ -29,7 +29,19 @@ const Quintic& quintic() {
 }
 }  // namespace
 
+double estimate_dense_steps(const IntegratorConfig& integrator, double omega_radps, double span_s) {
+  const double tol = std::max(1e-16, std::min(integrator.rel_tol, std::max(integrator.abs_tol, integrator.rel_tol)));
+  const double per_rad = 15.0 * std::pow(1e-10 / tol, 0.2);
+  double steps = std::abs(omega_radps) * span_s * per_rad;
+  if (integrator.max_step_s > 0.0) steps = std::max(steps, span_s / integrator.max_step_s);
+  return steps + 100.0;
+}
+
 void DenseAttitudeTrajectory::append(double t0, double h, const double coeffs[7][6]) {
+  if (t_.size() >= kMaxDenseSteps)
+    throw ComputeError("budget_exceeded", "the perturbed attitude history needs more than " + std::to_string(kMaxDenseSteps) +
+                                              " integrator steps (the dense-history budget, docs/limits.md); shorten the "
+                                              "time span or loosen the integrator tolerances");
   t_.push_back(t0);
   h_.push_back(h);
   for (int c = 0; c < 7; ++c)

@@ -62,6 +62,14 @@ struct PropagatorState {
   Eigen::Vector3d omega_d_B = Eigen::Vector3d::Zero();   ///< Kane damper (if any)
 };
 
+/// Most dense-output steps one propagation may store (~0.7 GB at 352 B per step;
+/// docs/limits.md). append() refuses more with ComputeError("budget_exceeded").
+inline constexpr std::size_t kMaxDenseSteps = 2'000'000;
+/// Dense-output steps a dopri5 run over `span_s` at body rate |ω| needs, estimated from
+/// measured runs (~15 steps per radian turned at rel_tol 1e-10, scaling as tol^(-1/5)), at
+/// least span / max_step_s when a step cap is set. Used to refuse absurd runs before starting.
+double estimate_dense_steps(const IntegratorConfig& integrator, double omega_radps, double span_s);
+
 /// Stored Dormand–Prince dense output over [0, span]: thread-safe const evaluation.
 class DenseAttitudeTrajectory {
  public:

@@ -61,7 +61,8 @@ Site Site::from_degrees(const std::string& name, double lat_deg, double lon_deg,
     throw InputError("out_of_range", where, what + ", got " + std::to_string(v));
   };
   if (!std::isfinite(lat_deg) || lat_deg < -90.0 || lat_deg > 90.0) bad("latitude must be in [-90, 90] deg", lat_deg);
-  if (!std::isfinite(lon_deg) || lon_deg < -180.0 || lon_deg >= 360.0) bad("longitude must be in [-180, 360) deg", lon_deg);
+  // 360 is accepted as 0 (as the schema and the scenario parser say: [-180, 360]).
+  if (!std::isfinite(lon_deg) || lon_deg < -180.0 || lon_deg > 360.0) bad("longitude must be in [-180, 360] deg", lon_deg);
   if (!std::isfinite(alt_m) || alt_m < -500.0 || alt_m > 10000.0) bad("height must be in [-500, 10000] m", alt_m);
   Site s;
   s.name = name;

@@ -18,6 +18,7 @@
 #include "dynamics/core/progress.hpp"
 #include "dynamics/util/json_reader.hpp"
 #include "server/cli/commands.hpp"
+#include "server/cli/output_file.hpp"
 #include "server/cli/global_options.hpp"
 #include "renderer/model/articulation.hpp"
 #include "server/pipeline/attitude_setup.hpp"
@@ -88,12 +89,8 @@ void run_attitude(const AttitudeCommandOptions& opt, const GlobalOptions& global
     for (double t : times) states.push_back(source->at(start + t));
   }
 
-  std::ofstream file;
-  if (!opt.output.out.empty()) {
-    file.open(opt.output.out);
-    if (!file) throw InputError("invalid_value", "--out", "cannot write " + opt.output.out);
-  }
-  std::ostream& out = opt.output.out.empty() ? std::cout : file;
+  OutputFile output(opt.output.out, "--out");  // temp file + rename: an error never truncates an earlier file
+  std::ostream& out = output.open();
   const std::vector<std::string> cols = {"epoch_utc", "t_s", "q_w", "q_x", "q_y", "q_z", "omega_x_radps", "omega_y_radps",
                                          "omega_z_radps", "h_gcrs_x", "h_gcrs_y", "h_gcrs_z", "kinetic_energy_j", "id_kgm2",
                                          "omega_e_radps", "alpha_deg", "beta_deg", "mode", "p_phi_s", "p_psi_s",
@@ -133,6 +130,7 @@ void run_attitude(const AttitudeCommandOptions& opt, const GlobalOptions& global
     }
   }
   if (json) out << nlohmann::ordered_json{{"attitude", rows}}.dump(1) << "\n";
+  output.commit();
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "dynamics/core/error.hpp"
 #include "renderer/photometry/band.hpp"
 #include "server/cli/commands.hpp"
+#include "server/cli/output_file.hpp"
 #include "server/cli/global_options.hpp"
 #include "server/output/lightcurve_writer.hpp"
 #include "server/output/number_format.hpp"
@@ -41,12 +42,9 @@ Command add_bands_command(CLI::App& app, const GlobalOptions& global) {
             const std::string text = opts->format == "json"
                                          ? server::bands_metadata(bands, false).dump(2) + "\n"
                                          : bands_csv(bands);
-            if (opts->out.empty()) {
-              std::cout << text;
-              return;
-            }
-            std::ofstream f(opts->out, std::ios::binary);
-            if (!(f << text)) throw InputError("cannot_write", "--out", "cannot write " + opts->out);
+            OutputFile output(opts->out, "--out");
+            output.open() << text;
+            output.commit();  // checks the write: a full disk is exit 3, not a silent truncation
           }};
 }
 

@@ -4,6 +4,7 @@
 #include <tbb/info.h>
 
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -21,6 +22,7 @@
 #include "dynamics/site/site.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/global_options.hpp"
+#include "server/cli/output_file.hpp"
 #include "server/pipeline/scenario_objects.hpp"
 #include "server/scenario/scenario_check.hpp"
 
@@ -80,24 +82,52 @@ Site select_site(const GeometryArgs& a, const GlobalOptions& g) {
   return Site::from_degrees("custom", a.lat_deg, a.lon_deg, a.alt_m, "--lat-deg/--lon-deg/--alt-m");
 }
 
-void write_rows(std::ostream& os, const std::vector<EpochGeometry>& rows, const Epoch& start, const std::string& format) {
-  const char* cols[] = {"epoch_utc", "t_s", "r_sat_gcrs_x_m", "r_sat_gcrs_y_m", "r_sat_gcrs_z_m", "v_sat_gcrs_x_mps",
-                        "v_sat_gcrs_y_mps", "v_sat_gcrs_z_mps", "r_sun_gcrs_x_m", "r_sun_gcrs_y_m", "r_sun_gcrs_z_m",
-                        "r_obs_gcrs_x_m", "r_obs_gcrs_y_m", "r_obs_gcrs_z_m", "az_deg", "el_deg", "range_m", "airmass",
-                        "phase_angle_deg", "sunlit_fraction", "sun_el_deg", "light_time_s", "sat_to_sun_gcrs_x",
-                        "sat_to_sun_gcrs_y", "sat_to_sun_gcrs_z", "sat_to_obs_gcrs_x", "sat_to_obs_gcrs_y",
-                        "sat_to_obs_gcrs_z", "sun_range_m"};
-  const size_t ncol = sizeof(cols) / sizeof(cols[0]);
-  const bool json = format == "json";
+// Writes the header, then rows in chunks (so memory stays bounded for long spans), then the end.
+class RowWriter {
+ public:
+  RowWriter(std::ostream& os, const Epoch& start, const std::string& format)
+      : os_(os), start_(start), json_(format == "json") {}
+  void header();
+  void rows(const std::vector<EpochGeometry>& rows);
+  void end() {
+    if (json_) os_ << (written_ ? "\n" : "") << "]}\n";
+  }
+
+ private:
+  std::ostream& os_;
+  Epoch start_;
+  bool json_;
+  std::size_t written_ = 0;
+};
+
+const char* const kGeometryColumns[] = {
+    "epoch_utc", "t_s", "r_sat_gcrs_x_m", "r_sat_gcrs_y_m", "r_sat_gcrs_z_m", "v_sat_gcrs_x_mps",
+    "v_sat_gcrs_y_mps", "v_sat_gcrs_z_mps", "r_sun_gcrs_x_m", "r_sun_gcrs_y_m", "r_sun_gcrs_z_m",
+    "r_obs_gcrs_x_m", "r_obs_gcrs_y_m", "r_obs_gcrs_z_m", "az_deg", "el_deg", "range_m", "airmass",
+    "phase_angle_deg", "sunlit_fraction", "sun_el_deg", "light_time_s", "sat_to_sun_gcrs_x",
+    "sat_to_sun_gcrs_y", "sat_to_sun_gcrs_z", "sat_to_obs_gcrs_x", "sat_to_obs_gcrs_y",
+    "sat_to_obs_gcrs_z", "sun_range_m"};
+
+void RowWriter::header() {
+  std::ostream& os = os_;
+  const bool json = json_;
+  const size_t ncol = sizeof(kGeometryColumns) / sizeof(kGeometryColumns[0]);
+  const char* const* cols = kGeometryColumns;
+  if (json) os << "{\"columns\":[";
+  for (size_t i = 0; i < ncol; ++i) os << (i ? "," : "") << (json ? "\"" : "") << cols[i] << (json ? "\"" : "");
+  os << (json ? "],\n\"rows\":[\n" : "\n");
+}
+
+void RowWriter::rows(const std::vector<EpochGeometry>& rows) {
+  std::ostream& os = os_;
+  const bool json = json_;
+  const Epoch& start = start_;
   char buf[128];
   auto num = [&](double v, const char* fmt) -> std::string {
     if (!std::isfinite(v)) return json ? "null" : "nan";
     std::snprintf(buf, sizeof buf, fmt, v);
     return buf;
   };
-  if (json) os << "{\"columns\":[";
-  for (size_t i = 0; i < ncol; ++i) os << (i ? "," : "") << (json ? "\"" : "") << cols[i] << (json ? "\"" : "");
-  os << (json ? "],\n\"rows\":[\n" : "\n");
   for (size_t r = 0; r < rows.size(); ++r) {
     const EpochGeometry& g = rows[r];
     std::vector<std::string> v;
@@ -118,11 +148,44 @@ void write_rows(std::ostream& os, const std::vector<EpochGeometry>& rows, const 
     for (int k = 0; k < 3; ++k) v.push_back(num(g.sat_to_sun_gcrs[k], "%.12f"));
     for (int k = 0; k < 3; ++k) v.push_back(num(g.sat_to_obs_gcrs[k], "%.12f"));
     v.push_back(num(g.sun_distance_m, "%.1f"));
-    if (json) os << "[";
+    if (json) os << (written_ ? ",\n[" : "[");
     for (size_t i = 0; i < v.size(); ++i) os << (i ? "," : "") << v[i];
-    os << (json ? (r + 1 < rows.size() ? "],\n" : "]\n") : "\n");
+    os << (json ? "]" : "\n");
+    ++written_;
   }
-  if (json) os << "]}\n";
+}
+
+// Rows are computed and written this many at a time.
+constexpr std::size_t kGeometryChunk = 1 << 16;
+
+void write_geometry(std::ostream& os, const GeometryCalculator& calc, const Epoch& start,
+                    const std::function<Epoch(std::size_t)>& epoch_of, std::size_t n, const std::string& format) {
+  RowWriter w(os, start, format);
+  w.header();
+  std::vector<Epoch> epochs;
+  for (std::size_t i0 = 0; i0 < n; i0 += kGeometryChunk) {
+    epochs.clear();
+    for (std::size_t i = i0; i < std::min(n, i0 + kGeometryChunk); ++i) epochs.push_back(epoch_of(i));
+    w.rows(calc.at_many(epochs));
+    if (!os) break;  // the caller's commit() reports the write error
+  }
+  w.end();
+}
+
+// Most rows one --teme element set may print, as the normal path (docs/limits.md).
+constexpr double kMaxGeometryRows = 1e8;
+
+// A START:STOP:STEP range must end and must advance: a step below ulp(t) never does (issue #11, item 11).
+void check_time_range(double start, double stop, double step, const std::string& where) {
+  if (!std::isfinite(start) || !std::isfinite(stop) || !std::isfinite(step))
+    throw InputError("invalid_value", where, "start, stop and step must be finite numbers");
+  const double n = std::floor((stop - start) / step) + 1.0;
+  if (!(n <= kMaxGeometryRows))
+    throw InputError("invalid_value", where, "more than 1e8 rows requested (" + std::to_string(n) + "); lengthen the step");
+  const double biggest = std::max(std::abs(start), std::abs(stop));
+  if (biggest + step == biggest || start + step == start)
+    throw InputError("invalid_value", where, "the step is too small to advance the time (below the resolution of a double at " +
+                                                 std::to_string(biggest) + " min)");
 }
 
 // Verification-driver time list (testcpp.cpp): 0 first, then start..stop by step, and stop itself.
@@ -141,10 +204,11 @@ void parse_minutes(const std::string& s, double& a, double& b, double& c) {
   char x = 0, y = 0;
   std::istringstream is(s);
   if (!(is >> a >> x >> b >> y >> c) || x != ':' || y != ':' || !(c > 0) || b < a)
-    throw InputError("invalid_value", "--minutes", "expected START:STOP:STEP in minutes with STEP > 0 and STOP ≥ START, got '" + s + "'");
+    throw InputError("invalid_value", "--minutes", "expected START:STOP:STEP in minutes with STEP > 0 and STOP ≥ START, got '" + printable(s) + "'");
+  check_time_range(a, b, c, "--minutes");
 }
 
-void run_teme(const GeometryArgs& a, std::ostream& os) {
+void run_teme(const GeometryArgs& a, OutputFile& output) {
   if (a.tle_file.empty()) throw InputError("missing_option", "--tle-file", "--teme reads element sets from --tle-file F");
   Sgp4Mode mode = a.mode == "a" ? Sgp4Mode::afspc : Sgp4Mode::improved;
   std::istringstream is(read_file(a.tle_file, "--tle-file"));
@@ -153,6 +217,7 @@ void run_teme(const GeometryArgs& a, std::ostream& os) {
   bool override_times = !a.minutes.empty();
   double m0 = 0, m1 = 0, mstep = 1;
   if (override_times) parse_minutes(a.minutes, m0, m1, mstep);
+  std::ostream& os = output.open();  // only once the arguments are good
   char buf[256];
   while (std::getline(is, line)) {
     ++n;
@@ -172,13 +237,16 @@ void run_teme(const GeometryArgs& a, std::ostream& os) {
       log::warn(a.tle_file, ": element set ", tle.catalog_number, " has a checksum mismatch (accepted in --teme verification mode)");
     std::vector<double> times;
     if (override_times) {
-      for (double t = m0; t <= m1 + 1e-9; t += mstep) times.push_back(t);
+      const std::size_t n = static_cast<std::size_t>(std::floor((m1 + 1e-9 - m0) / mstep)) + 1;
+      times.reserve(n);
+      for (std::size_t i = 0; i < n; ++i) times.push_back(m0 + static_cast<double>(i) * mstep);
     } else {
       std::istringstream ex(extra);
       double s0, s1, st;
       if (!(ex >> s0 >> s1 >> st) || !(st > 0))
         throw InputError("invalid_value", a.tle_file + ": line " + std::to_string(n) + ", columns 70-",
                          "expected start, stop and step minutes after column 69 (or give --minutes START:STOP:STEP)");
+      check_time_range(s0, s1, st, a.tle_file + ": line " + std::to_string(n) + ", columns 70-");
       times = verification_times(s0, s1, st);
     }
     Sgp4 sat(tle.sgp4_elements(), Sgp4Gravity::wgs72, mode);
@@ -200,15 +268,12 @@ void run_teme(const GeometryArgs& a, std::ostream& os) {
 }
 
 void run(const GeometryArgs& a, const GlobalOptions& g) {
-  std::ofstream file;
-  std::ostream* os = &std::cout;
-  if (!a.out.out.empty()) {
-    file.open(a.out.out);
-    if (!file) throw InputError("file_not_writable", "--out", "cannot write '" + a.out.out + "'");
-    os = &file;
-  }
+  // Written to a temporary file and renamed at the end: a bad argument or a failure never
+  // truncates an earlier FILE (issue #11, item 6).
+  OutputFile output(a.out.out, "--out");
   if (a.teme) {
-    run_teme(a, *os);
+    run_teme(a, output);
+    output.commit();
     return;
   }
   int threads = a.threads > 0 ? a.threads : static_cast<int>(tbb::info::default_concurrency());
@@ -218,9 +283,9 @@ void run(const GeometryArgs& a, const GlobalOptions& g) {
     server::Scenario sc = server::load_scenario_file(a.scenario);
     server::check_scenario_references(sc, assets_dir(g));
     GeometryCalculator calc(server::make_orbit(sc.orbit), server::make_site(sc.observer, assets_dir(g)));
-    std::vector<Epoch> epochs;
-    for (double t : sc.time.offsets_s) epochs.push_back(sc.time.start + t);
-    write_rows(*os, calc.at_many(epochs), sc.time.start, a.out.format);
+    write_geometry(output.open(), calc, sc.time.start, [&](std::size_t i) { return sc.time.start + sc.time.offsets_s[i]; },
+                   sc.time.offsets_s.size(), a.out.format);
+    output.commit();
     return;
   }
   Tle tle = select_tle(a);
@@ -245,9 +310,9 @@ void run(const GeometryArgs& a, const GlobalOptions& g) {
   log::info("geometry: ", tle.name.empty() ? std::to_string(tle.catalog_number) : tle.name, " from ", site.name, ", ",
             nrows, " rows");
 
-  std::vector<Epoch> epochs(nrows);
-  for (size_t i = 0; i < nrows; ++i) epochs[i] = start + static_cast<double>(i) * a.cadence_s;
-  write_rows(*os, calc.at_many(epochs), start, a.out.format);
+  write_geometry(output.open(), calc, start, [&](std::size_t i) { return start + static_cast<double>(i) * a.cadence_s; }, nrows,
+                 a.out.format);
+  output.commit();
 }
 }  // namespace
 
@@ -260,9 +325,9 @@ Command add_geometry_command(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--tle-file", args->tle_file, "File with element sets (2- or 3-line)");
   sub->add_option("--norad", args->norad, "Catalogue number to pick from --tle-file");
   sub->add_option("--site", args->site, "Observer site by name (assets/sites.json)");
-  sub->add_option("--lat-deg", args->lat_deg, "Observer WGS-84 latitude [deg]");
-  sub->add_option("--lon-deg", args->lon_deg, "Observer east longitude [deg]");
-  sub->add_option("--alt-m", args->alt_m, "Observer height above the WGS-84 ellipsoid [m]");
+  sub->add_option("--lat-deg", args->lat_deg, "Observer WGS-84 latitude [deg]")->check(finite_number());
+  sub->add_option("--lon-deg", args->lon_deg, "Observer east longitude [deg]")->check(finite_number());
+  sub->add_option("--alt-m", args->alt_m, "Observer height above the WGS-84 ellipsoid [m]")->check(finite_number());
   sub->add_option("--start", args->start, "First epoch, ISO-8601 UTC (default: the element-set epoch)");
   sub->add_option("--duration-s", args->duration_s, "Time span [s]")->capture_default_str();
   sub->add_option("--cadence-s", args->cadence_s, "Step between rows [s]")->capture_default_str();

@@ -3,6 +3,7 @@
 
 #include "server/cli/commands.hpp"
 #include "server/cli/global_options.hpp"
+#include "server/cli/output_file.hpp"
 #include "server/output/plot_lightcurve.hpp"
 #include "server/output/read_lightcurve.hpp"
 
@@ -31,7 +32,10 @@ Command add_plot_command(CLI::App& app, const GlobalOptions& global) {
               const auto slash = o->csv.find_last_of('/');
               out = (slash == std::string::npos ? std::string() : o->csv.substr(0, slash + 1)) + "lightcurve.png";
             }
-            server::write_lightcurve_png(s, out, {o->width, o->height, o->time_unit});
+            write_images_via_temp(out, "--out", [&](const std::string& t) {
+              server::write_lightcurve_png(s, t, {o->width, o->height, o->time_unit});
+              return std::vector<std::string>{t};
+            });
           }};
 }
 

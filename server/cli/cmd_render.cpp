@@ -22,6 +22,7 @@
 #include "renderer/scene/primitives.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/global_options.hpp"
+#include "server/cli/output_file.hpp"
 #include "server/pipeline/scenario_objects.hpp"
 #include "server/pipeline/simulation.hpp"
 #include "server/cli/render_model.hpp"
@@ -143,11 +144,13 @@ void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
   json out = summary("pathtrace", sc.object.model, server::render_settings(sc.render), f.result, f.sun_dir_body,
                      f.obs_dir_body, sc.render.seed);
   out["epoch_utc"] = format_iso8601_utc(sc.time.start);
-  if (!o.out.out.empty()) out["images"] = write_frame(o.out.out, images, image_options(o));
+  if (!o.out.out.empty())  // temporary names, renamed once every image is written
+    out["images"] = write_images_via_temp(o.out.out, "--out", [&](const std::string& t) { return write_frame(t, images, image_options(o)); });
   std::cout << out.dump(2) << "\n";
 }
 
 void run(const GlobalOptions& g, const RenderOptions& o) {
+  if (!o.out.out.empty()) check_output_path(o.out.out, "--out");  // before any rendering: exit 2, as every command
   if (!o.scenario.empty()) return run_scenario(g, o);
   if (!o.epoch.empty()) throw InputError("missing_option", "--epoch", "needs --scenario");
   for (auto [value, flag] : {std::pair{&o.model, "--model"}, {&o.sun_dir, "--sun-dir"}, {&o.obs_dir, "--obs-dir"}})
@@ -188,7 +191,8 @@ void run(const GlobalOptions& g, const RenderOptions& o) {
   const RenderResult r = engine->render(rm.pose, view, 0, o.out.out.empty() ? nullptr : &images);
 
   json out = summary(o.engine, o.model, s, r, sun, obs, s.seed);
-  if (!o.out.out.empty()) out["images"] = write_frame(o.out.out, images, image_options(o));
+  if (!o.out.out.empty())  // temporary names, renamed once every image is written
+    out["images"] = write_images_via_temp(o.out.out, "--out", [&](const std::string& t) { return write_frame(t, images, image_options(o)); });
   std::cout << out.dump(2) << "\n";
 }
 

@@ -1,12 +1,15 @@
 // glint simulate: a scenario in, a calibrated light curve out (lightcurve.csv/json/png).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
+#include "dynamics/core/error.hpp"
 #include "dynamics/core/log.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/global_options.hpp"
 #include "server/pipeline/run_simulation.hpp"
 #include "server/scenario/scenario.hpp"
+#include "server/scenario/work_budget.hpp"
 
 namespace glint::cli {
 namespace {
@@ -16,6 +19,7 @@ struct SimulateArgs {
   int threads = 0;
   std::uint64_t seed = 0;
   bool seed_set = false;
+  bool force = false;
 };
 }  // namespace
 
@@ -26,8 +30,18 @@ Command add_simulate_command(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--out,-o", a->out, "Output folder")->capture_default_str();
   sub->add_option("--threads", a->threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   auto* seed = sub->add_option("--seed", a->seed, "Override the scenario's render seed")->check(unsigned_64());
+  sub->add_flag("--force", a->force, "Run even beyond the compute budget (docs/limits.md)");
   auto run = [a, seed, &global]() {
+    // An empty --out would put the CSV here but the plot at /lightcurve.png (issue #11, item 8).
+    if (a->out.empty()) throw InputError("invalid_value", "--out", "expected an output folder, found an empty string");
     server::Scenario s = server::load_scenario_file(a->scenario);
+    if (!a->force) server::check_work_budget(server::estimate_work(s));
+    if (s.outputs.frames_every > 0) {
+      std::error_code ec;
+      const std::string frames = a->out + "/frames";
+      if (std::filesystem::exists(frames, ec) && !std::filesystem::is_directory(frames, ec))
+        throw InputError("cannot_write", "--out", "'" + frames + "' exists and is not a folder; frames cannot be written there");
+    }
     if (seed->count()) s.render.seed = a->seed, s.source["render"]["seed"] = a->seed;
     server::RunOptions opt;
     opt.out_dir = a->out;

@@ -2,10 +2,12 @@
 #include <iostream>
 
 #include "dynamics/core/error.hpp"
+#include "dynamics/util/input_file.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/global_options.hpp"
 #include "server/scenario/scenario.hpp"
 #include "server/scenario/scenario_check.hpp"
+#include "server/scenario/work_budget.hpp"
 
 namespace glint::cli {
 namespace {
@@ -13,9 +15,10 @@ namespace {
 struct ValidateArgs {
   std::vector<std::string> files;
   std::string format = "text";
+  bool force = false;
 };
 
-nlohmann::json summary(const server::Scenario& s, const std::string& path) {
+nlohmann::json summary(const server::Scenario& s, const std::string& path, const server::WorkEstimate& w) {
   nlohmann::json j;
   j["file"] = path;
   j["valid"] = true;
@@ -26,6 +29,8 @@ nlohmann::json summary(const server::Scenario& s, const std::string& path) {
   j["end_utc"] = format_iso8601_utc(s.time.start + s.time.offsets_s.back());
   j["attitude"] = s.attitude.model;
   j["bands"] = s.render.bands;
+  j["work"] = {{"epochs", w.epochs},       {"exposure_samples", w.exposure_samples}, {"pixels", w.pixels},
+               {"samples_per_pixel", w.samples_per_pixel}, {"path_samples", w.path_samples}};
   return j;
 }
 
@@ -36,6 +41,7 @@ Command add_validate_command(CLI::App& app, const GlobalOptions& global) {
   CLI::App* sub = app.add_subcommand("validate", "Check scenario files (schema, ranges, references) without running them");
   sub->add_option("scenarios", args->files, "Scenario JSON files")->required()->check(CLI::ExistingFile);
   sub->add_option("--format", args->format, "Report format")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
+  sub->add_flag("--force", args->force, "Accept work beyond the compute budget (docs/limits.md)");
   auto run = [args, &global]() {
     std::size_t bad = 0;
     nlohmann::json report = nlohmann::json::array();
@@ -43,14 +49,20 @@ Command add_validate_command(CLI::App& app, const GlobalOptions& global) {
       try {
         server::Scenario s = server::load_scenario_file(f);
         server::check_scenario_references(s, assets_dir(global));
-        report.push_back(summary(s, f));
+        const server::WorkEstimate work = server::estimate_work(s);
+        if (!args->force) server::check_work_budget(work);
+        report.push_back(summary(s, f, work));
         if (args->format == "text")
           std::cout << "ok: " << f << ": " << s.time.offsets_s.size() << " epochs from " << format_iso8601_utc(s.time.start)
-                    << ", model " << s.object.model << ", attitude " << s.attitude.model << "\n";
+                    << ", model " << s.object.model << ", attitude " << s.attitude.model << "; work " << server::describe(work)
+                    << "\n";
       } catch (const InputError& e) {
         ++bad;
         report.push_back({{"file", f}, {"valid", false}, {"code", e.code()}, {"pointer", e.where()}, {"message", e.message()}});
-        if (args->format == "text") std::cerr << "glint: error: " << f << ": " << e.what() << "\n";
+        // Errors located in the file itself (JSON syntax) already start with its path.
+        const std::string what = printable(e.what());
+        if (args->format == "text")
+          std::cerr << "glint: error: " << (what.rfind(f, 0) == 0 ? what : f + ": " + what) << "\n";
       }
     }
     if (args->format == "json") std::cout << report.dump(2) << "\n";

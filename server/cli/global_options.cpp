@@ -1,6 +1,7 @@
 #include "server/cli/global_options.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -19,6 +20,19 @@ void add_output_options(CLI::App& cmd, OutputOptions& opts, bool with_format) {
 void add_compute_options(CLI::App& cmd, int& threads, std::uint64_t& seed) {
   cmd.add_option("--threads", threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   cmd.add_option("--seed", seed, "Random seed (results are a pure function of it)")->check(unsigned_64())->capture_default_str();
+}
+
+CLI::Validator finite_number() {
+  // "nan" would otherwise read as "not given" (the unset value), and "inf" as a coordinate.
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
+          return "expected a finite number, found '" + printable(text) + "'";
+        return std::string();
+      },
+      "NUMBER");
 }
 
 CLI::Validator unsigned_64() {

@@ -24,6 +24,8 @@ void add_compute_options(CLI::App& cmd, int& threads, std::uint64_t& seed);
 
 /// Accepts exactly the decimal integers 0 … 2^64 − 1 (no sign, no wrap-around).
 CLI::Validator unsigned_64();
+/// Accepts finite decimal numbers only (no nan, no inf).
+CLI::Validator finite_number();
 
 /// The assets folder: --assets, else $GLINT_ASSETS, else <source>/assets; InputError if it is not a folder.
 std::string assets_dir(const GlobalOptions& global);

@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
     log::set_level(global.quiet ? log::Level::error : global.verbosity > 0 ? log::Level::debug : log::Level::info);
     for (const auto& c : commands)
       if (c.cli->parsed()) c.run();
+    // Output to a full disk or a closed pipe must not exit 0 (issue #11, item 5).
+    std::cout.flush();
+    if (!std::cout) throw ComputeError("io_error", "writing standard output failed (disk full or the output closed?)");
   } catch (const CLI::ParseError& e) {
     int rc = app.exit(e);  // prints help/version or the usage error
     return rc == 0 ? 0 : 2;

@@ -47,6 +47,62 @@ void commit_temp(const std::string& temp, const std::string& path) {
   }
 }
 
+void check_output_path(const std::string& path, const std::string& flag) {
+  const fs::path p(path);
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (path.empty()) throw InputError("cannot_write", flag, "expected a file name, found an empty string");
+  if (fs::is_directory(p, ec)) throw InputError("cannot_write", flag, "'" + printable(path) + "' is a folder; expected a file name");
+  if (!fs::is_directory(dir, ec))
+    throw InputError("cannot_write", flag, "the folder '" + printable(dir.string()) + "' of '" + printable(path) + "' does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw InputError("cannot_write", flag, "the folder '" + printable(dir.string()) + "' is not writable");
+}
+
+std::vector<std::string> write_images_via_temp(const std::string& path, const std::string& flag,
+                                               const std::function<std::vector<std::string>(const std::string&)>& write) {
+  check_output_path(path, flag);
+  const fs::path p(path);
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  const std::string ext = p.extension().string();
+  std::string tmpl = (dir / ("." + p.stem().string() + ".tmp-XXXXXX" + ext)).string();
+  std::vector<char> buf(tmpl.begin(), tmpl.end());
+  buf.push_back('\0');
+  const int fd = ::mkstemps(buf.data(), static_cast<int>(ext.size()));
+  if (fd < 0) throw InputError("cannot_write", flag, "cannot create a file in '" + printable(dir.string()) + "': " + std::strerror(errno));
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  (void)::fchmod(fd, 0666 & ~mask);
+  ::close(fd);
+  const std::string temp(buf.data());
+  register_temp_file(temp);
+  const std::string temp_stem = temp.substr(0, temp.size() - ext.size());
+  const std::string real_stem = path.substr(0, path.size() - ext.size());
+  std::vector<std::string> written;
+  try {
+    written = write(temp);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(temp, ec);
+    unregister_temp_file(temp);
+    throw;
+  }
+  std::vector<std::string> final_names;
+  bool temp_used = false;
+  for (const std::string& f : written) {
+    temp_used |= f == temp;
+    const std::string target = f.rfind(temp_stem, 0) == 0 ? real_stem + f.substr(temp_stem.size()) : f;
+    if (f != target) commit_temp(f, target);
+    final_names.push_back(target);
+  }
+  if (!temp_used) {
+    std::error_code ec;
+    fs::remove(temp, ec);
+    unregister_temp_file(temp);
+  }
+  return final_names;
+}
+
 void check_stream(std::ostream& os, const std::string& what) {
   os.flush();
   if (!os) throw ComputeError("io_error", "writing " + what + " failed (disk full or the output closed?)");

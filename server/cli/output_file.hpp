@@ -8,9 +8,11 @@
 //    (issue #11, item 5); a path that cannot be created is InputError("cannot_write", flag), exit 2.
 // Temporary files are registered with the signal cleanup (output_cleanup.hpp).
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace glint::cli {
 
@@ -41,6 +43,15 @@ class OutputFile {
 std::string make_temp_beside(const std::string& path, const std::string& flag);
 /// Renames `temp` to `path` (and unregisters it); ComputeError("io_error") on failure.
 void commit_temp(const std::string& temp, const std::string& path);
+/// Image outputs (one or more files named after `path`, e.g. x.png or x.V.exr + x.R.exr):
+/// `write(temp_path)` writes under a temporary name with the same extension and returns the
+/// files it wrote; each is then renamed to the name it would have had for `path`. Checks first
+/// that `path`'s folder exists and is writable (InputError "cannot_write" naming `flag`).
+std::vector<std::string> write_images_via_temp(const std::string& path, const std::string& flag,
+                                               const std::function<std::vector<std::string>(const std::string&)>& write);
+/// InputError("cannot_write", flag) unless `path` could be created: its folder exists and is
+/// writable, and `path` is not a folder.
+void check_output_path(const std::string& path, const std::string& flag);
 /// Throws ComputeError("io_error") if `os` has failed; `what` names the output.
 void check_stream(std::ostream& os, const std::string& what);
 

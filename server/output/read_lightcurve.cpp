@@ -12,6 +12,11 @@
 namespace glint::server {
 
 namespace {
+// Line without its end: files written on Windows (CRLF) read like ours (issue #11, item 22).
+void strip_cr(std::string& line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+}
+
 std::vector<std::string> split_csv(const std::string& line) {
   // Our files never quote cells (no commas in any value); reject quoted input explicitly.
   std::vector<std::string> cells;
@@ -29,7 +34,7 @@ double parse_double(const std::string& cell, const std::string& where) {
   double v = 0;
   auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
   if (res.ec != std::errc() || res.ptr != cell.data() + cell.size())
-    throw InputError("invalid_value", where, "expected a number, found '" + cell + "'");
+    throw InputError("invalid_value", where, "expected a number, found '" + printable(cell) + "'");
   return v;
 }
 }  // namespace
@@ -40,6 +45,7 @@ PlotSeries read_plot_series_csv(const std::string& path) {
   if (!in) throw InputError("file_not_found", path, "cannot open the light curve");
   std::string line;
   if (!std::getline(in, line)) throw InputError("invalid_value", path + " line 1", "empty file, expected a header");
+  strip_cr(line);
   const auto header = split_csv(line);
   std::size_t t_col = header.size(), flags_col = header.size(), epoch_col = header.size();
   std::vector<std::size_t> mag_cols;
@@ -61,6 +67,7 @@ PlotSeries read_plot_series_csv(const std::string& path) {
   std::size_t line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
+    strip_cr(line);
     if (line.empty()) continue;
     const auto cells = split_csv(line);
     const std::string where = path + " line " + std::to_string(line_no);
@@ -77,7 +84,7 @@ PlotSeries read_plot_series_csv(const std::string& path) {
     try {
       s.flags.push_back(parse_flags(cells[flags_col]));
     } catch (const std::invalid_argument& e) {
-      throw InputError("invalid_value", where + " flags", e.what());
+      throw InputError("invalid_value", where + " flags", printable(e.what()));
     }
   }
   return s;

@@ -113,7 +113,8 @@ Simulation::View Simulation::view_at(const Epoch& t_obs, double t_s) const {
     v.body_from_gcrs = body_from_inertial(v.attitude.q_BN);
     v.sun_dir_body = (v.body_from_gcrs * v.geometry.sat_to_sun_gcrs).normalized();
     v.obs_dir_body = (v.body_from_gcrs * v.geometry.sat_to_obs_gcrs).normalized();
-    v.angles = joint_angles_at(t_s - v.geometry.light_time_s, v.sun_dir_body);
+    // Joint tables are on the light curve's t_s axis (docs/scenario.md): looked up at t_s.
+    v.angles = joint_angles_at(t_s, v.sun_dir_body);
     v.pose = render::pose_model(*model_, v.angles);
   }
   return v;

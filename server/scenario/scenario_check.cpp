@@ -1,15 +1,30 @@
 #include "server/scenario/scenario_check.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
 #include "dynamics/attitude/attitude_config.hpp"
+#include "dynamics/attitude/attitude_source.hpp"
 #include "dynamics/core/error.hpp"
+#include "dynamics/core/log.hpp"
+#include "dynamics/geometry/geometry.hpp"
 #include "dynamics/orbit/orbit_propagator.hpp"
 #include "dynamics/orbit/tle.hpp"
 #include "dynamics/site/site.hpp"
+#include "renderer/model/articulation.hpp"
 #include "renderer/photometry/band.hpp"
+#include "server/pipeline/attitude_setup.hpp"
 #include "server/pipeline/scenario_objects.hpp"
 
 namespace glint::server {
 namespace {
+
+// Element sets farther than this from the span get a warning (SGP4 accuracy degrades by km/day).
+constexpr double kTleAgeWarn_days = 30.0;
+// Orbit samples checked over the span before the first epoch: SGP4 failures (decay, e ≥ 1)
+// persist once reached, so a sample after the failure finds it.
+constexpr std::size_t kOrbitSamples = 2048;
 
 // Re-raises an error from a layer with the scenario's JSON pointer in front, keeping its code.
 [[noreturn]] void rethrow_at(const InputError& e, const std::string& pointer) {
@@ -35,6 +50,7 @@ void check_observer(const ObserverSpec& obs, const std::string& assets_dir) {
   } catch (const InputError& e) {
     throw InputError(e.code(), "/observer/site", e.message());
   }
+  if (!obs.site) make_site(obs, assets_dir);  // the same range checks simulate applies
 }
 
 void check_render(const RenderSpec& render, const std::string& assets_dir) {
@@ -49,9 +65,95 @@ void check_render(const RenderSpec& render, const std::string& assets_dir) {
   }
 }
 
-void check_object(const ObjectSpec& object, const std::string& assets_dir) {
+render::Model check_object(const ObjectSpec& object, const std::string& assets_dir) {
   render::Model model = load_configured_model(object, assets_dir);  // model, joints, parts
   load_materials_for(model, object, assets_dir);                    // every material exists
+  return model;
+}
+
+// Epoch offsets the run evaluates: each epoch, and ± half an exposure around it.
+struct Span {
+  double first_s, last_s;
+};
+Span time_span(const TimeSpec& t) { return {t.offsets_s.front() - 0.5 * t.exposure_s, t.offsets_s.back() + 0.5 * t.exposure_s}; }
+
+std::string iso(const Epoch& t) { return format_iso8601_utc(t); }
+
+// The orbit propagates over the whole span (SGP4 errors, e.g. decay or a TLE far from the
+// span, appear before the first epoch rather than mid-run), and the light times at both ends.
+std::pair<double, double> check_orbit_over_span(const Scenario& s, const Site& site) {
+  const std::string where = s.orbit.kind == OrbitSpec::Kind::tle ? "/orbit/tle" : "/orbit/state";
+  auto orbit = make_orbit(s.orbit);
+  const Span span = time_span(s.time);
+  const double age_days = std::max(std::abs(s.time.start + span.first_s - orbit->epoch()),
+                                   std::abs(s.time.start + span.last_s - orbit->epoch())) / 86400.0;
+  if (age_days > kTleAgeWarn_days)
+    log::warn("scenario: the orbit's epoch ", iso(orbit->epoch()), " is ", std::round(age_days), " days from the span (",
+              iso(s.time.start), "); predictions degrade with the element set's age");
+  const std::size_t n = std::min<std::size_t>(kOrbitSamples, s.time.offsets_s.size());
+  GeometryCalculator geometry(orbit, site);
+  double tau_first = 0.0, tau_last = 0.0;
+  for (std::size_t k = 0; k <= n; ++k) {
+    // Samples at epochs spread over the span, then its end (incl. the exposure and light time).
+    const double t = k == n ? span.last_s : s.time.offsets_s[k * s.time.offsets_s.size() / std::max<std::size_t>(n, 1)];
+    try {
+      orbit->state_gcrs(s.time.start + t - 1.0);
+      const EpochGeometry g = geometry.at(s.time.start + t);
+      if (k == 0) tau_first = g.light_time_s;
+      tau_last = g.light_time_s;
+    } catch (const ComputeError& e) {
+      throw InputError("orbit_fails", where, "the orbit cannot be propagated to " + iso(s.time.start + t) + " (" + e.what() +
+                                                 "); its epoch is " + iso(orbit->epoch()) +
+                                                 " — use elements closer to the span, or a span before the decay");
+    }
+  }
+  return {tau_first, tau_last};
+}
+
+// Joint tables are on the light curve's time axis (t_s of the CSV) and must cover every
+// instant the run evaluates, exposure included.
+void check_articulation_tables(const Scenario& s) {
+  const Span span = time_span(s.time);
+  for (const auto& [joint, spec] : s.object.articulation) {
+    if (spec.law != ArticulationSpec::Law::table) continue;
+    const double lo = spec.table_t_s.front(), hi = spec.table_t_s.back();
+    if (lo > span.first_s || hi < span.last_s) {
+      std::ostringstream os;
+      os << "the table covers t_s in [" << lo << ", " << hi << "] s but the run needs [" << span.first_s << ", "
+         << span.last_s << "] s (t_s of the light curve, exposures included)";
+      throw InputError("table_too_short", "/object/articulation/" + joint + "/t_s", os.str());
+    }
+  }
+}
+
+// A tabulated attitude must cover the emission times of every epoch.
+void check_attitude_table(const Scenario& s, const AttitudeConfig& cfg, std::pair<double, double> tau) {
+  if (cfg.model != "tabulated") return;
+  std::shared_ptr<TabulatedSource> table;
+  try {
+    table = TabulatedSource::load_csv(cfg.file);
+  } catch (const InputError& e) {
+    rethrow_at(e, "/attitude/file");
+  }
+  const Span span = time_span(s.time);
+  const Epoch need_first = s.time.start + span.first_s - tau.first, need_last = s.time.start + span.last_s - tau.second;
+  if (need_first < table->first_epoch() || table->last_epoch() < need_last)
+    throw InputError("table_too_short", "/attitude/file",
+                     "the attitude table covers " + iso(table->first_epoch()) + " to " + iso(table->last_epoch()) +
+                         " but the run needs " + format_iso8601_utc(need_first, 3) + " to " + format_iso8601_utc(need_last, 3) +
+                         " (emission times: epochs minus the light time, exposures included)");
+}
+
+void check_attitude(const Scenario& s, const render::Model& model, std::pair<double, double> tau) {
+  const AttitudeConfig cfg = parse_attitude_config(s.attitude.settings, "/attitude");  // its own strict reader
+  check_attitude_table(s, cfg, tau);
+  if (cfg.model != "perturbed") return;
+  // The dense-history budget, before any integration (the pipeline checks it again when it builds the source).
+  AttitudeSetup setup = make_attitude_setup(s, model, render::default_angles(model), make_orbit(s.orbit));
+  InitialAttitude init = setup.config.initial;
+  if (init.elements) init = resolve_elements(*init.elements, setup.body, setup.environment.get(), s.time.start);
+  const double span_s = s.time.offsets_s.back() + 0.5 * s.time.exposure_s + 1.0;
+  check_dense_budget(setup.config, init.omega0_B_radps.norm(), span_s);
 }
 
 }  // namespace
@@ -60,8 +162,11 @@ void check_scenario_references(const Scenario& scenario, const std::string& asse
   check_orbit(scenario.orbit);
   check_observer(scenario.observer, assets_dir);
   check_render(scenario.render, assets_dir);
-  check_object(scenario.object, assets_dir);
-  parse_attitude_config(scenario.attitude.settings, "/attitude");  // its own strict reader
+  const render::Model model = check_object(scenario.object, assets_dir);
+  // What simulate meets before its first epoch, so `glint validate` says ok only when it runs.
+  const auto tau = check_orbit_over_span(scenario, make_site(scenario.observer, assets_dir));
+  check_articulation_tables(scenario);
+  check_attitude(scenario, model, tau);
 }
 
 }  // namespace glint::server

@@ -1,6 +1,7 @@
 // Schema-level parsing of glint.scenario/1. Each section has its own small reader; all of them
 // consume every key they accept and finish() rejects the rest.
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -24,7 +25,7 @@ ArticulationSpec parse_articulation(JsonReader r) {
     a.law = ArticulationSpec::Law::sun_tracking;
   } else {
     a.law = ArticulationSpec::Law::table;
-    a.table_t_s = r.get_numbers("t_s", 0, Range::non_negative());
+    a.table_t_s = r.get_numbers("t_s", 0);  // the light curve's t_s; may start before 0 to cover an exposure
     std::vector<double> deg = r.get_numbers("angle_deg", 0, Range::closed(-360.0, 360.0));
     if (a.table_t_s.size() < 2) r.fail("t_s", "out_of_range", "a table needs at least 2 entries");
     if (deg.size() != a.table_t_s.size())
@@ -257,7 +258,15 @@ Scenario parse_scenario(const nlohmann::json& doc) {
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  return parse_scenario(parse_json_file(path, "scenario file"));
+  Scenario s = parse_scenario(parse_json_file(path, "scenario file"));
+  // Relative file paths in a scenario resolve against the scenario file's folder, not the
+  // current one (docs/scenario.md); the echoed source keeps what the user wrote.
+  auto& a = s.attitude.settings;
+  if (a.is_object() && a.contains("file") && a["file"].is_string()) {
+    const std::filesystem::path f(a["file"].get<std::string>());
+    if (f.is_relative() && !f.empty()) a["file"] = (std::filesystem::path(path).parent_path() / f).lexically_normal().string();
+  }
+  return s;
 }
 
 }  // namespace glint::server
