@@ -43,7 +43,9 @@ std::string num(double v, int digits = 15) {
 void run_attitude(const AttitudeCommandOptions& opt, const GlobalOptions& global) {
   const std::string assets = assets_dir(global);
   const server::Scenario scenario = server::load_scenario_file(opt.scenario);
-  server::check_scenario_references(scenario, assets);
+  // Not the dense-history budget: this command streams the propagation.
+  server::check_object_references(scenario, assets);
+  server::check_curve_references(scenario, assets);
   const render::Model model = server::load_configured_model(scenario.object, assets);
   server::AttitudeSetup setup =
       server::make_attitude_setup(scenario, model, render::default_angles(model), server::make_orbit(scenario.orbit));

@@ -9,6 +9,7 @@
 #include "server/cli/global_options.hpp"
 #include "server/pipeline/run_simulation.hpp"
 #include "server/scenario/scenario.hpp"
+#include "server/scenario/scenario_variant.hpp"
 #include "server/scenario/work_budget.hpp"
 
 namespace glint::cli {
@@ -35,6 +36,7 @@ Command add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     // An empty --out would put the CSV here but the plot at /lightcurve.png (issue #11, item 8).
     if (a->out.empty()) throw InputError("invalid_value", "--out", "expected an output folder, found an empty string");
     server::Scenario s = server::load_scenario_file(a->scenario);
+    if (seed->count()) s = server::derive_scenario(s, {{"render", {{"seed", a->seed}}}});
     if (!a->force) server::check_work_budget(server::estimate_work(s));
     if (s.outputs.frames_every > 0) {
       std::error_code ec;
@@ -42,7 +44,6 @@ Command add_simulate_command(CLI::App& app, const GlobalOptions& global) {
       if (std::filesystem::exists(frames, ec) && !std::filesystem::is_directory(frames, ec))
         throw InputError("cannot_write", "--out", "'" + frames + "' exists and is not a folder; frames cannot be written there");
     }
-    if (seed->count()) s.render.seed = a->seed, s.source["render"]["seed"] = a->seed;
     server::RunOptions opt;
     opt.out_dir = a->out;
     opt.threads = a->threads;

@@ -100,10 +100,13 @@ struct Scenario {
   ObservingSpec observing;
   OutputSpec outputs;
   nlohmann::json source;   ///< the document as given (echoed into outputs)
+  std::string base_dir;    ///< folder relative paths resolve against (the scenario file's; "" = current)
 };
 
 /// Parses and validates a scenario document (schema-level: types, ranges, cross-field rules).
-Scenario parse_scenario(const nlohmann::json& document);
+/// Relative file paths in it (attitude tables) resolve against `base_dir` (the scenario file's
+/// folder; empty: the current folder).
+Scenario parse_scenario(const nlohmann::json& document, const std::string& base_dir = "");
 /// Reads a file (JSON syntax errors name line and column) and parses it.
 Scenario load_scenario_file(const std::string& path);
 /// Strict JSON text parsing (depth limit, duplicate keys): dynamics/util/json_parse.hpp.

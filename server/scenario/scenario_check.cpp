@@ -26,17 +26,18 @@ constexpr double kTleAgeWarn_days = 30.0;
 // persist once reached, so a sample after the failure finds it.
 constexpr std::size_t kOrbitSamples = 2048;
 
+
 // Re-raises an error from a layer with the scenario's JSON pointer in front, keeping its code.
 [[noreturn]] void rethrow_at(const InputError& e, const std::string& pointer) {
   std::string where = e.where().empty() ? pointer : pointer + " (" + e.where() + ")";
   throw InputError(e.code(), where, e.message());
 }
 
-void check_orbit(const OrbitSpec& orbit) {
-  if (orbit.kind != OrbitSpec::Kind::tle) return;
+std::shared_ptr<const OrbitPropagator> check_orbit(const OrbitSpec& orbit) {
+  if (orbit.kind != OrbitSpec::Kind::tle) return make_orbit(orbit);
   try {
     Tle tle = parse_tle(orbit.tle_lines);
-    make_orbit_from_tle(tle);  // SGP4 initialisation rejects impossible elements
+    return make_orbit_from_tle(tle);  // SGP4 initialisation rejects impossible elements
   } catch (const InputError& e) {
     rethrow_at(e, "/orbit/tle");
   } catch (const ComputeError& e) {
@@ -44,18 +45,20 @@ void check_orbit(const OrbitSpec& orbit) {
   }
 }
 
-void check_observer(const ObserverSpec& obs, const std::string& assets_dir) {
+Site check_observer(const ObserverSpec& obs, const std::string& assets_dir) {
+  if (!obs.site) return make_site(obs, assets_dir);  // custom coordinates name their own fields
   try {
-    if (obs.site) find_site(assets_dir, *obs.site);
+    return make_site(obs, assets_dir);
   } catch (const InputError& e) {
     throw InputError(e.code(), "/observer/site", e.message());
   }
-  if (!obs.site) make_site(obs, assets_dir);  // the same range checks simulate applies
 }
 
-void check_render(const RenderSpec& render, const std::string& assets_dir) {
-  auto bands = render::load_bands(assets_dir);
-  for (std::size_t i = 0; i < render.bands.size(); ++i) render::find_band(bands, render.bands[i], "/render/bands/" + std::to_string(i));
+std::vector<render::Band> check_render(const RenderSpec& render, const std::string& assets_dir) {
+  auto all = render::load_bands(assets_dir);
+  std::vector<render::Band> bands;
+  for (std::size_t i = 0; i < render.bands.size(); ++i)
+    bands.push_back(render::find_band(all, render.bands[i], "/render/bands/" + std::to_string(i)));
   try {
     render::validate_render_settings(render_settings(render));
   } catch (const InputError& e) {
@@ -63,12 +66,7 @@ void check_render(const RenderSpec& render, const std::string& assets_dir) {
     std::string key = e.where() == "target_rel_noise" ? "target_noise" : e.where();
     throw InputError(e.code(), "/render/" + key, e.message());
   }
-}
-
-render::Model check_object(const ObjectSpec& object, const std::string& assets_dir) {
-  render::Model model = load_configured_model(object, assets_dir);  // model, joints, parts
-  load_materials_for(model, object, assets_dir);                    // every material exists
-  return model;
+  return bands;
 }
 
 // Epoch offsets the run evaluates: each epoch, and ± half an exposure around it.
@@ -81,9 +79,9 @@ std::string iso(const Epoch& t) { return format_iso8601_utc(t); }
 
 // The orbit propagates over the whole span (SGP4 errors, e.g. decay or a TLE far from the
 // span, appear before the first epoch rather than mid-run), and the light times at both ends.
-std::pair<double, double> check_orbit_over_span(const Scenario& s, const Site& site) {
+std::pair<double, double> check_orbit_over_span(const Scenario& s, std::shared_ptr<const OrbitPropagator> orbit,
+                                                const Site& site) {
   const std::string where = s.orbit.kind == OrbitSpec::Kind::tle ? "/orbit/tle" : "/orbit/state";
-  auto orbit = make_orbit(s.orbit);
   const Span span = time_span(s.time);
   const double age_days = std::max(std::abs(s.time.start + span.first_s - orbit->epoch()),
                                    std::abs(s.time.start + span.last_s - orbit->epoch())) / 86400.0;
@@ -144,12 +142,18 @@ void check_attitude_table(const Scenario& s, const AttitudeConfig& cfg, std::pai
                          " (emission times: epochs minus the light time, exposures included)");
 }
 
-void check_attitude(const Scenario& s, const render::Model& model, std::pair<double, double> tau) {
+// What the run meets before its first epoch on the curve side (span, tables).
+void check_curve_span(const Scenario& s, const CurveReferences& r) {
+  const auto tau = check_orbit_over_span(s, r.orbit, r.site);
+  check_articulation_tables(s);
   const AttitudeConfig cfg = parse_attitude_config(s.attitude.settings, "/attitude");  // its own strict reader
   check_attitude_table(s, cfg, tau);
-  if (cfg.model != "perturbed") return;
-  // The dense-history budget, before any integration (the pipeline checks it again when it builds the source).
-  AttitudeSetup setup = make_attitude_setup(s, model, render::default_angles(model), make_orbit(s.orbit));
+}
+
+// The dense-history budget, before any integration (the pipeline checks it again when it builds the source).
+void check_attitude_budget(const Scenario& s, const render::Model& model, std::shared_ptr<const OrbitPropagator> orbit) {
+  if (s.attitude.model != "perturbed") return;
+  AttitudeSetup setup = make_attitude_setup(s, model, render::default_angles(model), orbit);
   InitialAttitude init = setup.config.initial;
   if (init.elements) init = resolve_elements(*init.elements, setup.body, setup.environment.get(), s.time.start);
   const double span_s = s.time.offsets_s.back() + 0.5 * s.time.exposure_s + 1.0;
@@ -158,15 +162,31 @@ void check_attitude(const Scenario& s, const render::Model& model, std::pair<dou
 
 }  // namespace
 
-void check_scenario_references(const Scenario& scenario, const std::string& assets_dir) {
-  check_orbit(scenario.orbit);
-  check_observer(scenario.observer, assets_dir);
-  check_render(scenario.render, assets_dir);
-  const render::Model model = check_object(scenario.object, assets_dir);
-  // What simulate meets before its first epoch, so `glint validate` says ok only when it runs.
-  const auto tau = check_orbit_over_span(scenario, make_site(scenario.observer, assets_dir));
-  check_articulation_tables(scenario);
-  check_attitude(scenario, model, tau);
+ObjectReferences check_object_references(const Scenario& scenario, const std::string& assets_dir) {
+  ObjectReferences r;
+  r.bands = check_render(scenario.render, assets_dir);
+  r.model = load_configured_model(scenario.object, assets_dir);                   // model, joints, parts
+  r.materials = load_materials_for(r.model, scenario.object, assets_dir);         // every material exists
+  return r;
+}
+
+CurveReferences check_curve_references(const Scenario& scenario, const std::string& assets_dir) {
+  CurveReferences r{check_orbit(scenario.orbit), check_observer(scenario.observer, assets_dir)};
+  parse_attitude_config(scenario.attitude.settings, "/attitude");  // its own strict reader
+  check_curve_span(scenario, r);
+  return r;
+}
+
+ScenarioReferences check_scenario_references(const Scenario& scenario, const std::string& assets_dir) {
+  // The historical order of the checks (first error reported): orbit, observer, render, object, attitude.
+  std::shared_ptr<const OrbitPropagator> orbit = check_orbit(scenario.orbit);
+  Site site = check_observer(scenario.observer, assets_dir);
+  ObjectReferences object = check_object_references(scenario, assets_dir);
+  parse_attitude_config(scenario.attitude.settings, "/attitude");
+  CurveReferences curve{std::move(orbit), std::move(site)};
+  check_curve_span(scenario, curve);
+  check_attitude_budget(scenario, object.model, curve.orbit);
+  return {std::move(object), std::move(curve)};
 }
 
 }  // namespace glint::server

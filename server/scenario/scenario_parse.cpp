@@ -236,7 +236,7 @@ OutputSpec parse_outputs(JsonReader r) {
 
 }  // namespace
 
-Scenario parse_scenario(const nlohmann::json& doc) {
+Scenario parse_scenario(const nlohmann::json& doc, const std::string& base_dir) {
   JsonReader r(doc, "");
   Scenario s;
   std::string schema = r.get_string("schema");
@@ -254,19 +254,19 @@ Scenario parse_scenario(const nlohmann::json& doc) {
   if (auto o = r.opt_object("outputs")) s.outputs = parse_outputs(*o);
   r.finish();
   s.source = doc;
+  // Relative file paths in a scenario resolve against the scenario file's folder, not the
+  // current one (docs/scenario.md); the echoed source keeps what the user wrote.
+  s.base_dir = base_dir;
+  auto& a = s.attitude.settings;
+  if (!base_dir.empty() && a.is_object() && a.contains("file") && a["file"].is_string()) {
+    const std::filesystem::path f(a["file"].get<std::string>());
+    if (f.is_relative() && !f.empty()) a["file"] = (std::filesystem::path(base_dir) / f).lexically_normal().string();
+  }
   return s;
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  Scenario s = parse_scenario(parse_json_file(path, "scenario file"));
-  // Relative file paths in a scenario resolve against the scenario file's folder, not the
-  // current one (docs/scenario.md); the echoed source keeps what the user wrote.
-  auto& a = s.attitude.settings;
-  if (a.is_object() && a.contains("file") && a["file"].is_string()) {
-    const std::filesystem::path f(a["file"].get<std::string>());
-    if (f.is_relative() && !f.empty()) a["file"] = (std::filesystem::path(path).parent_path() / f).lexically_normal().string();
-  }
-  return s;
+  return parse_scenario(parse_json_file(path, "scenario file"), std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace glint::server
