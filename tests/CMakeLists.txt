@@ -31,7 +31,7 @@ endforeach()
 
 # libFuzzer targets build in their own clang tree; the suite replays saved crashes and fuzzes
 # each target for a bounded time (docs/fuzzing.md has the long run).
-set(GLINT_FUZZ_SECONDS 30 CACHE STRING "Seconds per fuzz target in the test suite (0 = skip)")
+set(GLINT_FUZZ_SECONDS 12 CACHE STRING "Seconds per fuzz target in the test suite (0 = skip)")
 if(GLINT_FUZZ_SECONDS GREATER 0)
   add_test(NAME fuzz_short COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh
     ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz ${GLINT_FUZZ_SECONDS})

@@ -6,9 +6,12 @@
 #include "dynamics/core/error.hpp"
 #include "dynamics/core/log.hpp"
 #include "server/cli/commands.hpp"
+#include "glint/version.hpp"
 #include "server/cli/global_options.hpp"
+#include "server/cli/output_folder.hpp"
 #include "server/pipeline/run_simulation.hpp"
 #include "server/scenario/scenario.hpp"
+#include "server/scenario/scenario_check.hpp"
 #include "server/scenario/scenario_variant.hpp"
 #include "server/scenario/work_budget.hpp"
 
@@ -44,11 +47,18 @@ Command add_simulate_command(CLI::App& app, const GlobalOptions& global) {
       if (std::filesystem::exists(frames, ec) && !std::filesystem::is_directory(frames, ec))
         throw InputError("cannot_write", "--out", "'" + frames + "' exists and is not a folder; frames cannot be written there");
     }
+    // One run per folder at a time; earlier outputs go before this run writes (manifest.json
+    // then names exactly this run's files).
+    // The scenario is checked first, so a bad one never costs the earlier results.
+    OutputFolder folder(a->out, "--out");
+    server::check_scenario_references(s, assets_dir(global));
+    folder.supersede();
     server::RunOptions opt;
     opt.out_dir = a->out;
     opt.threads = a->threads;
     opt.progress = global.quiet ? Progress::Mode::quiet : Progress::Mode::automatic;
     server::RunReport r = server::run_simulation(s, assets_dir(global), opt);
+    folder.write_manifest(kVersion);
     log::info("simulate: ", r.epochs, " epochs in ", r.wall_s, " s (", r.epochs / std::max(1e-9, r.wall_s - r.setup_s),
               " epochs/s after ", r.setup_s, " s set-up; geometry ", r.stages.geometry_s, " s, attitude ", r.stages.attitude_s,
               " s, render ", r.stages.render_s, " s summed over ", r.threads, " threads) -> ", a->out);

@@ -14,11 +14,11 @@
 #include "glint/version.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/global_options.hpp"
-#include "server/cli/output_cleanup.hpp"
+#include "dynamics/util/temp_files.hpp"
 
 int main(int argc, char** argv) {
   using namespace glint;
-  cli::install_signal_cleanup();  // SIGINT/SIGTERM/SIGHUP: remove temporary outputs, exit 130/143/129
+  install_signal_cleanup();  // SIGINT/SIGTERM/SIGHUP: remove temporary outputs, exit 130/143/129
   CLI::App app{"Glint: ray-traced photometric light curves of satellites and space debris"};
   app.set_version_flag("--version", std::string("glint ") + kVersion);
   app.require_subcommand(1);

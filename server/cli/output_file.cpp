@@ -13,7 +13,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "dynamics/util/input_file.hpp"
-#include "server/cli/output_cleanup.hpp"
+#include "dynamics/util/temp_files.hpp"
 
 namespace glint::cli {
 namespace fs = std::filesystem;

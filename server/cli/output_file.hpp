@@ -6,7 +6,7 @@
 //  - devices and pipes (e.g. /dev/stdout, /dev/full) are written directly;
 //  - every write is checked after flushing: a full disk is a ComputeError("io_error"), exit 3
 //    (issue #11, item 5); a path that cannot be created is InputError("cannot_write", flag), exit 2.
-// Temporary files are registered with the signal cleanup (output_cleanup.hpp).
+// Temporary files are registered with the signal cleanup (dynamics/util/temp_files.hpp).
 #include <fstream>
 #include <functional>
 #include <memory>

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "dynamics/core/error.hpp"
+#include "dynamics/util/temp_files.hpp"
 #include "server/output/number_format.hpp"
 
 namespace glint::server {
@@ -26,6 +27,7 @@ std::string part_name(const std::string& path) {
 }
 
 void open_part(std::ofstream& f, const std::string& part) {
+  register_temp_file(part);  // removed if a signal stops the run (dynamics/util/temp_files.hpp)
   f.open(part, std::ios::binary | std::ios::trunc);
   if (!f) throw InputError("cannot_write", part, "cannot create this file");
 }
@@ -118,8 +120,8 @@ LightCurveWriter::~LightCurveWriter() {
   std::error_code ec;
   if (csv_.is_open()) csv_.close();
   if (json_.is_open()) json_.close();
-  if (!csv_part_.empty()) fs::remove(csv_part_, ec);
-  if (!json_part_.empty()) fs::remove(json_part_, ec);
+  if (!csv_part_.empty()) fs::remove(csv_part_, ec), unregister_temp_file(csv_part_);
+  if (!json_part_.empty()) fs::remove(json_part_, ec), unregister_temp_file(json_part_);
 }
 
 void LightCurveWriter::push(LightCurveRow row) {
@@ -159,8 +161,8 @@ void LightCurveWriter::abort() noexcept {
     std::error_code ec;
     if (csv_.is_open()) csv_.close();
     if (json_.is_open()) json_.close();
-    if (!csv_part_.empty()) fs::remove(csv_part_, ec);
-    if (!json_part_.empty()) fs::remove(json_part_, ec);
+    if (!csv_part_.empty()) fs::remove(csv_part_, ec), unregister_temp_file(csv_part_);
+    if (!json_part_.empty()) fs::remove(json_part_, ec), unregister_temp_file(json_part_);
   }
   advanced_.notify_all();
 }
@@ -215,6 +217,7 @@ void LightCurveWriter::finish(const nlohmann::json& metadata) {
   auto place = [](const std::string& part, const std::string& path) {
     std::error_code ec;
     fs::rename(part, path, ec);
+    unregister_temp_file(part);
     if (ec) throw ComputeError("io_error", "cannot rename " + part + " to " + path + ": " + ec.message());
   };
   if (opt_.write_csv) place(csv_part_, csv_path());

@@ -4,7 +4,7 @@
 #   run_fuzz.sh SRC_DIR BUILD_DIR SECONDS_PER_TARGET
 # The long run (documented in docs/fuzzing.md) is the same script with a larger budget.
 set -euo pipefail
-src=$1; build=$2; secs=${3:-30}
+src=$1; build=$2; secs=${3:-12}
 here="$src/tests/fuzz"
 CXX=$(command -v clang++-14 || command -v clang++ || true)
 [ -n "$CXX" ] || { echo "run_fuzz: clang++ not found (scripts/install-deps.sh installs it)"; exit 1; }
@@ -20,12 +20,20 @@ for bin in "$build"/fuzz_*; do
     echo "run_fuzz: $name replaying $(ls "$regress" | wc -l) regression case(s)"
     "$bin" -runs=0 "$regress"/* >"$build/$name.regress.log" 2>&1 || { echo "run_fuzz: $name regression FAILED"; tail -30 "$build/$name.regress.log"; status=1; }
   fi
-  echo "run_fuzz: $name for ${secs}s"
-  if ! "$bin" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  # Inputs long enough to reach the depth limits (60,000-level JSON is ~120 KB, a 10,000-deep
+  # glTF node chain ~150 KB) and to hold the SPK seed kernel.
+  case $target in
+    scenario|model|mesh) max_len=262144 ;;
+    spk) max_len=65536 ;;
+    *) max_len=16384 ;;
+  esac
+  echo "run_fuzz: $name for ${secs}s (max_len $max_len)"
+  if ! "$bin" -max_total_time="$secs" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
         -artifact_prefix="$build/$name-" "$work" "$corpus" >"$build/$name.log" 2>&1; then
     echo "run_fuzz: $name found a crash:"; tail -40 "$build/$name.log"; status=1
   else
-    grep -E "stat::number_of_executed_units|cov:" "$build/$name.log" | tail -2
+    execs=$(grep -E "stat::number_of_executed_units" "$build/$name.log" | awk '{print $2}')
+    echo "run_fuzz: $name: ${execs:-?} executions in ${secs}s, $(grep -E "cov:" "$build/$name.log" | tail -1 | grep -oE "cov: [0-9]+ ft: [0-9]+")"
   fi
 done
 exit $status

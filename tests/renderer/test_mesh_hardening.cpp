@@ -142,3 +142,25 @@ TEST_CASE("non-finite vertices are reported as such", "[mesh][hardening]") {
   INFO(err);
   CHECK(err.find("non-finite") != std::string::npos);
 }
+
+TEST_CASE("preset names with long digit runs sort without overflow", "[model][hardening]") {
+  // natural_less used std::stol on digit runs: a 20-digit run threw out_of_range (exit 4).
+  const fs::path dir = fresh_dir("presets");
+  fs::create_directories(dir / "m");
+  std::ofstream(dir / "m" / "cube.obj")
+      << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+         "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+  std::ofstream(dir / "m" / "model.json") << R"({"format": "glint.model/1", "name": "m", "description": "d",
+    "optical": {"l": {"rho": 0.5, "s": 0}},
+    "parts": [{"name": "a", "mesh": "cube.obj", "material": "l"}, {"name": "b", "parent": "a", "mesh": "cube.obj", "material": "l"}],
+    "joints": [{"name": "j", "child": "b", "axis": [0, 0, 1], "origin_m": [0, 0, 0], "default_deg": 0, "limits_deg": [-90, 90], "law": "fixed"}],
+    "mass": {"mass_kg": 1, "com_m": [0, 0, 0], "inertia_kgm2": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "moving_parts": []},
+    "presets": {"stol123456789012345678901": {"description": "x", "angles_deg": {"j": 1}},
+                "stol2": {"description": "y", "angles_deg": {"j": 2}},
+                "stol0010": {"description": "z", "angles_deg": {"j": 3}}}})";
+  const auto models = list_models(dir.string());
+  REQUIRE(models.size() == 4);
+  CHECK(models[1].name == "stol2");
+  CHECK(models[2].name == "stol0010");
+  CHECK(models[3].name == "stol123456789012345678901");
+}

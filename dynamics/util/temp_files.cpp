@@ -1,4 +1,4 @@
-#include "server/cli/output_cleanup.hpp"
+#include "dynamics/util/temp_files.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <cstring>
 #include <mutex>
 
-namespace glint::cli {
+namespace glint {
 namespace {
 
 // Fixed slots so the handler never allocates or locks: a slot is published by storing its
@@ -62,4 +62,4 @@ void unregister_temp_file(const std::string& path) {
     }
 }
 
-}  // namespace glint::cli
+}  // namespace glint

@@ -5,12 +5,12 @@
 // handler only calls async-signal-safe functions (unlink, write, _exit).
 #include <string>
 
-namespace glint::cli {
+namespace glint {
 
-/// Installs the handlers (once, from main).
+/// Installs the handlers (once, from the CLI's main; the library only registers files).
 void install_signal_cleanup();
 /// Adds / removes a path to delete on a signal.
 void register_temp_file(const std::string& path);
 void unregister_temp_file(const std::string& path);
 
-}  // namespace glint::cli
+}  // namespace glint
