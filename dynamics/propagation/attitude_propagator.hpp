@@ -63,7 +63,7 @@ struct PropagatorState {
 };
 
 /// Most dense-output steps one propagation may store (~0.7 GB at 352 B per step;
-/// docs/limits.md). append() refuses more with ComputeError("budget_exceeded").
+/// docs/limits.md). append() refuses more with ComputeError(ErrorCode::budget_exceeded).
 inline constexpr std::size_t kMaxDenseSteps = 2'000'000;
 /// Dense-output steps a dopri5 run over `span_s` at body rate |ω| needs, estimated from
 /// measured runs (~15 steps per radian turned at rel_tol 1e-10, scaling as tol^(-1/5)), at

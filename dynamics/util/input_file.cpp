@@ -58,14 +58,14 @@ std::uintmax_t check_input_file(const std::string& path, const std::string& wher
   const std::string shown = printable(path);
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) throw InputError("file_not_found", where, "cannot open the " + what + " '" + shown + "' (no such file)");
-  if (fs::is_directory(st)) throw InputError("not_a_regular_file", where, "the " + what + " '" + shown + "' is a folder, not a file");
+  if (ec || !fs::exists(st)) throw InputError(ErrorCode::file_not_found, where, "cannot open the " + what + " '" + shown + "' (no such file)");
+  if (fs::is_directory(st)) throw InputError(ErrorCode::not_a_regular_file, where, "the " + what + " '" + shown + "' is a folder, not a file");
   if (!fs::is_regular_file(st))
-    throw InputError("not_a_regular_file", where, "the " + what + " '" + shown + "' is not a regular file (a device, pipe or socket)");
+    throw InputError(ErrorCode::not_a_regular_file, where, "the " + what + " '" + shown + "' is not a regular file (a device, pipe or socket)");
   const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) throw InputError("file_not_found", where, "cannot read the " + what + " '" + shown + "': " + ec.message());
+  if (ec) throw InputError(ErrorCode::file_not_found, where, "cannot read the " + what + " '" + shown + "': " + ec.message());
   if (size > max_bytes)
-    throw InputError("file_too_large", where, "the " + what + " '" + shown + "' has " + std::to_string(size) +
+    throw InputError(ErrorCode::file_too_large, where, "the " + what + " '" + shown + "' has " + std::to_string(size) +
                                                   " bytes, more than the limit of " + std::to_string(max_bytes) +
                                                   " (docs/limits.md)");
   return size;
@@ -75,17 +75,17 @@ std::string read_input_file(const std::string& path, const std::string& where, c
                             std::uintmax_t max_bytes) {
   check_input_file(path, where, what, max_bytes);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("file_not_found", where, "cannot open the " + what + " '" + printable(path) + "'");
+  if (!in) throw InputError(ErrorCode::file_not_found, where, "cannot open the " + what + " '" + printable(path) + "'");
   std::string text;
   // Read at most max_bytes + 1: the file may have grown since the size check.
   char buf[1 << 16];
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
     text.append(buf, static_cast<std::size_t>(in.gcount()));
     if (text.size() > max_bytes)
-      throw InputError("file_too_large", where, "the " + what + " '" + printable(path) + "' is larger than the limit of " +
+      throw InputError(ErrorCode::file_too_large, where, "the " + what + " '" + printable(path) + "' is larger than the limit of " +
                                                     std::to_string(max_bytes) + " bytes (docs/limits.md)");
   }
-  if (in.bad()) throw InputError("file_not_found", where, "cannot read the " + what + " '" + printable(path) + "'");
+  if (in.bad()) throw InputError(ErrorCode::file_not_found, where, "cannot read the " + what + " '" + printable(path) + "'");
   return text;
 }
 

@@ -15,7 +15,8 @@ using json = nlohmann::json;
 
 // Rejections found by the SAX layer carry the pointer; the byte offset comes from the parser.
 struct StrictReject {
-  std::string code, pointer, message;
+  ErrorCode code;
+  std::string pointer, message;
 };
 
 // Forwards every event to nlohmann's own DOM builder while tracking the path (for pointers),
@@ -36,7 +37,7 @@ class StrictSax {
     Frame& f = frames_.back();
     if (!f.keys.insert(k).second) {
       f.key = k;
-      reject_ = StrictReject{"duplicate_key", pointer(), "duplicate key \"" + printable(k) + "\" in one object (each key may appear once)"};
+      reject_ = StrictReject{ErrorCode::duplicate, pointer(), "duplicate key \"" + printable(k) + "\" in one object (each key may appear once)"};
       return false;
     }
     f.key = k;
@@ -79,7 +80,7 @@ class StrictSax {
   bool open(bool array) {
     value();
     if (frames_.size() >= kMaxJsonDepth) {
-      reject_ = StrictReject{"too_deep", pointer(),
+      reject_ = StrictReject{ErrorCode::too_deep, pointer(),
                              "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels of arrays/objects (docs/limits.md)"};
       return false;  // stops the parser; what was built so far is freed iteratively
     }
@@ -126,11 +127,11 @@ json parse_json_text(const std::string& text, const std::string& origin) {
     // The byte offset as line:column for people; the parser's excerpt may hold raw bytes.
     std::string what = e.what();
     auto pos = what.find("syntax error");
-    throw InputError("invalid_json", origin + ":" + line_col(text, e.byte),
+    throw InputError(ErrorCode::invalid_json, origin + ":" + line_col(text, e.byte),
                      "not valid JSON (" + printable(pos == std::string::npos ? what : what.substr(pos)) + ")");
   } catch (const json::exception& e) {
     // e.g. a number too large for a double (found by fuzzing: tests/fuzz/regressions/scenario/)
-    throw InputError("invalid_json", origin, "not valid JSON (" + printable(e.what()) + ")");
+    throw InputError(ErrorCode::invalid_json, origin, "not valid JSON (" + printable(e.what()) + ")");
   }
   if (const auto& r = sax.rejected()) throw InputError(r->code, r->pointer, r->message);
   return root;

@@ -74,19 +74,19 @@ void add_node_meshes(const aiScene& scene, const aiNode& node, const aiMatrix4x4
     auto [git, inserted] = group_index.emplace(group, static_cast<std::uint16_t>(out.groups.size()));
     if (inserted) out.groups.push_back(group);
     if (with_normals && !m.HasNormals())
-      throw InputError("invalid_mesh", where, "\"file_normals\" is set but mesh group '" + group + "' has no vertex normals");
+      throw InputError(ErrorCode::invalid_mesh, where, "\"file_normals\" is set but mesh group '" + group + "' has no vertex normals");
     // Weld by exact position (and normal) so faces of different groups share vertices.
     std::vector<std::uint32_t> remap(m.mNumVertices);
     for (unsigned v = 0; v < m.mNumVertices; ++v) {
       aiVector3D p = world * m.mVertices[v];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        throw InputError("invalid_mesh", where, "vertex " + std::to_string(v) + " of group '" + group +
+        throw InputError(ErrorCode::invalid_mesh, where, "vertex " + std::to_string(v) + " of group '" + group +
                                                     "' has a non-finite coordinate (NaN or infinity)");
       aiVector3D n(0, 0, 0);
       if (with_normals) {
         n = normal_matrix * m.mNormals[v];
         if (!(n.Length() > 0.5f))
-          throw InputError("invalid_mesh", where, "vertex normal of length " + std::to_string(n.Length()) + " in group '" + group + "'");
+          throw InputError(ErrorCode::invalid_mesh, where, "vertex normal of length " + std::to_string(n.Length()) + " in group '" + group + "'");
         n.Normalize();
       }
       WeldKey key{p.x, p.y, p.z, n.x, n.y, n.z};
@@ -121,7 +121,7 @@ void add_nodes(const aiScene& scene, ImportedMesh& out, bool with_normals, const
     Pending p = stack.back();
     stack.pop_back();
     if (p.depth > kMaxMeshNodeDepth)
-      throw InputError("invalid_mesh", where, "node hierarchy deeper than " + std::to_string(kMaxMeshNodeDepth) + " levels");
+      throw InputError(ErrorCode::invalid_mesh, where, "node hierarchy deeper than " + std::to_string(kMaxMeshNodeDepth) + " levels");
     const aiMatrix4x4 world = p.parent * p.node->mTransformation;
     add_node_meshes(scene, *p.node, world, out, weld, group_index, with_normals, where);
     for (unsigned c = p.node->mNumChildren; c-- > 0;) stack.push_back({p.node->mChildren[c], world, p.depth + 1});
@@ -140,13 +140,13 @@ ImportedMesh import_mesh(const std::string& path, const std::string& where, bool
   // No FindDegenerates/JoinIdenticalVertices: degenerate triangles must reach our own check.
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
   if (!io->refused().empty())
-    throw InputError("path_outside_model", where, "mesh " + printable(path) + " refers to '" + printable(io->refused()) +
+    throw InputError(ErrorCode::path_outside_model, where, "mesh " + printable(path) + " refers to '" + printable(io->refused()) +
                                                       "', which is not a regular file inside the mesh's folder");
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-    throw InputError("invalid_mesh", where, "cannot read mesh " + printable(path) + ": " + printable(importer.GetErrorString()));
+    throw InputError(ErrorCode::invalid_mesh, where, "cannot read mesh " + printable(path) + ": " + printable(importer.GetErrorString()));
   ImportedMesh out;
   add_nodes(*scene, out, with_normals, where);
-  if (out.mesh.triangles.empty()) throw InputError("invalid_mesh", where, "mesh has no triangles: " + path);
+  if (out.mesh.triangles.empty()) throw InputError(ErrorCode::invalid_mesh, where, "mesh has no triangles: " + path);
   return out;
 }
 

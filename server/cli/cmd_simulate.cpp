@@ -37,7 +37,7 @@ Command add_simulate_command(CLI::App& app, const GlobalOptions& global) {
   sub->add_flag("--force", a->force, "Run even beyond the compute budget (docs/limits.md)");
   auto run = [a, seed, &global]() {
     // An empty --out would put the CSV here but the plot at /lightcurve.png (issue #11, item 8).
-    if (a->out.empty()) throw InputError("invalid_value", "--out", "expected an output folder, found an empty string");
+    if (a->out.empty()) throw InputError(ErrorCode::invalid_value, "--out", "expected an output folder, found an empty string");
     server::Scenario s = server::load_scenario_file(a->scenario);
     if (seed->count()) s = server::derive_scenario(s, {{"render", {{"seed", a->seed}}}});
     if (!a->force) server::check_work_budget(server::estimate_work(s));
@@ -45,7 +45,7 @@ Command add_simulate_command(CLI::App& app, const GlobalOptions& global) {
       std::error_code ec;
       const std::string frames = a->out + "/frames";
       if (std::filesystem::exists(frames, ec) && !std::filesystem::is_directory(frames, ec))
-        throw InputError("cannot_write", "--out", "'" + frames + "' exists and is not a folder; frames cannot be written there");
+        throw InputError(ErrorCode::io_error, "--out", "'" + frames + "' exists and is not a folder; frames cannot be written there");
     }
     // One run per folder at a time; earlier outputs go before this run writes (manifest.json
     // then names exactly this run's files).

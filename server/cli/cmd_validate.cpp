@@ -58,7 +58,7 @@ Command add_validate_command(CLI::App& app, const GlobalOptions& global) {
                     << "\n";
       } catch (const InputError& e) {
         ++bad;
-        report.push_back({{"file", f}, {"valid", false}, {"code", e.code()}, {"pointer", e.where()}, {"message", e.message()}});
+        report.push_back({{"file", f}, {"valid", false}, {"code", std::string(e.code_name())}, {"pointer", e.where()}, {"message", e.message()}});
         // Errors located in the file itself (JSON syntax) already start with its path.
         const std::string what = printable(e.what());
         if (args->format == "text")
@@ -66,7 +66,7 @@ Command add_validate_command(CLI::App& app, const GlobalOptions& global) {
       }
     }
     if (args->format == "json") std::cout << report.dump(2) << "\n";
-    if (bad) throw InputError("invalid_scenario", "", std::to_string(bad) + " of " + std::to_string(args->files.size()) + " scenario(s) are invalid");
+    if (bad) throw InputError(ErrorCode::invalid_scenario, "", std::to_string(bad) + " of " + std::to_string(args->files.size()) + " scenario(s) are invalid");
   };
   return {sub, run};
 }

@@ -56,7 +56,7 @@ std::string assets_dir(const GlobalOptions& global) {
   else dir = std::string(kSourceDir) + "/assets", where = "assets";
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
-    throw InputError("file_not_found", where, "the assets folder '" + printable(dir) + "' does not exist or is not a folder");
+    throw InputError(ErrorCode::file_not_found, where, "the assets folder '" + printable(dir) + "' does not exist or is not a folder");
   return dir;
 }
 

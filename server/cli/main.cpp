@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
       if (c.cli->parsed()) c.run();
     // Output to a full disk or a closed pipe must not exit 0 (issue #11, item 5).
     std::cout.flush();
-    if (!std::cout) throw ComputeError("io_error", "writing standard output failed (disk full or the output closed?)");
+    if (!std::cout) throw ComputeError(ErrorCode::io_error, "writing standard output failed (disk full or the output closed?)");
   } catch (const CLI::ParseError& e) {
     int rc = app.exit(e);  // prints help/version or the usage error
     return rc == 0 ? 0 : 2;
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
     std::cerr << "glint: error: " << printable(e.what()) << "\n";
     return 2;
   } catch (const ComputeError& e) {
-    std::cerr << "glint: computation failed (" << e.code() << "): " << printable(e.what()) << "\n";
+    std::cerr << "glint: computation failed (" << e.code_name() << "): " << printable(e.what()) << "\n";
     return 3;
   } catch (const std::bad_alloc&) {
     // Exhaustion is a resource limit of this machine, not a bug (issue #11, item 21).
@@ -66,6 +66,9 @@ int main(int argc, char** argv) {
     // The file system refused an operation on a user-given path (permissions, a file where a folder is needed).
     std::cerr << "glint: computation failed (io_error): " << printable(e.what()) << "\n";
     return 3;
+  } catch (const InternalError& e) {
+    std::cerr << "glint: internal error (a bug in Glint, please report it): " << e.what() << "\n";
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << "glint: internal error: " << printable(e.what()) << "\n";
     return 4;

@@ -26,7 +26,7 @@ std::string make_temp_beside(const std::string& path, const std::string& flag) {
   buf.push_back('\0');
   const int fd = ::mkstemp(buf.data());
   if (fd < 0)
-    throw InputError("cannot_write", flag, "cannot create a file in '" + printable(dir.string()) + "': " + std::strerror(errno));
+    throw InputError(ErrorCode::io_error, flag, "cannot create a file in '" + printable(dir.string()) + "': " + std::strerror(errno));
   // mkstemp makes the file 0600; give it the permissions a plain create would (0666 & ~umask).
   const mode_t mask = ::umask(0);
   ::umask(mask);
@@ -43,7 +43,7 @@ void commit_temp(const std::string& temp, const std::string& path) {
   unregister_temp_file(temp);
   if (ec) {
     fs::remove(temp, ec);
-    throw ComputeError("io_error", "cannot move the output into place at '" + printable(path) + "': " + ec.message());
+    throw ComputeError(ErrorCode::io_error, "cannot move the output into place at '" + printable(path) + "': " + ec.message());
   }
 }
 
@@ -51,12 +51,12 @@ void check_output_path(const std::string& path, const std::string& flag) {
   const fs::path p(path);
   const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
   std::error_code ec;
-  if (path.empty()) throw InputError("cannot_write", flag, "expected a file name, found an empty string");
-  if (fs::is_directory(p, ec)) throw InputError("cannot_write", flag, "'" + printable(path) + "' is a folder; expected a file name");
+  if (path.empty()) throw InputError(ErrorCode::io_error, flag, "expected a file name, found an empty string");
+  if (fs::is_directory(p, ec)) throw InputError(ErrorCode::io_error, flag, "'" + printable(path) + "' is a folder; expected a file name");
   if (!fs::is_directory(dir, ec))
-    throw InputError("cannot_write", flag, "the folder '" + printable(dir.string()) + "' of '" + printable(path) + "' does not exist");
+    throw InputError(ErrorCode::io_error, flag, "the folder '" + printable(dir.string()) + "' of '" + printable(path) + "' does not exist");
   if (::access(dir.c_str(), W_OK) != 0)
-    throw InputError("cannot_write", flag, "the folder '" + printable(dir.string()) + "' is not writable");
+    throw InputError(ErrorCode::io_error, flag, "the folder '" + printable(dir.string()) + "' is not writable");
 }
 
 std::vector<std::string> write_images_via_temp(const std::string& path, const std::string& flag,
@@ -69,7 +69,7 @@ std::vector<std::string> write_images_via_temp(const std::string& path, const st
   std::vector<char> buf(tmpl.begin(), tmpl.end());
   buf.push_back('\0');
   const int fd = ::mkstemps(buf.data(), static_cast<int>(ext.size()));
-  if (fd < 0) throw InputError("cannot_write", flag, "cannot create a file in '" + printable(dir.string()) + "': " + std::strerror(errno));
+  if (fd < 0) throw InputError(ErrorCode::io_error, flag, "cannot create a file in '" + printable(dir.string()) + "': " + std::strerror(errno));
   const mode_t mask = ::umask(0);
   ::umask(mask);
   (void)::fchmod(fd, 0666 & ~mask);
@@ -105,7 +105,7 @@ std::vector<std::string> write_images_via_temp(const std::string& path, const st
 
 void check_stream(std::ostream& os, const std::string& what) {
   os.flush();
-  if (!os) throw ComputeError("io_error", "writing " + what + " failed (disk full or the output closed?)");
+  if (!os) throw ComputeError(ErrorCode::io_error, "writing " + what + " failed (disk full or the output closed?)");
 }
 
 OutputFile::OutputFile(std::string path, std::string flag) : path_(std::move(path)), flag_(std::move(flag)) {}
@@ -126,7 +126,7 @@ std::ostream& OutputFile::open() {
   std::error_code ec;
   const auto st = fs::status(path_, ec);
   if (fs::exists(st) && fs::is_directory(st))
-    throw InputError("cannot_write", flag_, "'" + printable(path_) + "' is a folder; expected a file name");
+    throw InputError(ErrorCode::io_error, flag_, "'" + printable(path_) + "' is a folder; expected a file name");
   if (fs::exists(st) && !fs::is_regular_file(st)) {
     // A device or pipe: write straight to it (renaming over /dev/... would replace the device).
     file_.open(path_, std::ios::binary | std::ios::out);
@@ -134,7 +134,7 @@ std::ostream& OutputFile::open() {
     temp_ = make_temp_beside(path_, flag_);
     file_.open(temp_, std::ios::binary | std::ios::trunc);
   }
-  if (!file_) throw InputError("cannot_write", flag_, "cannot write '" + printable(path_) + "'");
+  if (!file_) throw InputError(ErrorCode::io_error, flag_, "cannot write '" + printable(path_) + "'");
   return file_;
 }
 
@@ -148,7 +148,7 @@ void OutputFile::commit() {
   open();
   check_stream(file_, "'" + printable(path_) + "'");
   file_.close();
-  if (file_.fail()) throw ComputeError("io_error", "closing '" + printable(path_) + "' failed (disk full?)");
+  if (file_.fail()) throw ComputeError(ErrorCode::io_error, "closing '" + printable(path_) + "' failed (disk full?)");
   if (!temp_.empty()) commit_temp(temp_, path_);
   committed_ = true;
 }

@@ -4,8 +4,8 @@
 //  - a regular file is written to a unique temporary file in the same folder and renamed
 //    over FILE by commit(); an earlier FILE survives until then (issue #11, item 6);
 //  - devices and pipes (e.g. /dev/stdout, /dev/full) are written directly;
-//  - every write is checked after flushing: a full disk is a ComputeError("io_error"), exit 3
-//    (issue #11, item 5); a path that cannot be created is InputError("cannot_write", flag), exit 2.
+//  - every write is checked after flushing: a full disk is a ComputeError(ErrorCode::io_error), exit 3
+//    (issue #11, item 5); a path that cannot be created is InputError(ErrorCode::io_error, flag), exit 2.
 // Temporary files are registered with the signal cleanup (dynamics/util/temp_files.hpp).
 #include <fstream>
 #include <functional>
@@ -39,9 +39,9 @@ class OutputFile {
 };
 
 /// Creates a unique temporary file beside `path` (same folder, so rename is atomic) and returns
-/// its name, registered for removal on a signal. InputError("cannot_write", flag) if impossible.
+/// its name, registered for removal on a signal. InputError(ErrorCode::io_error, flag) if impossible.
 std::string make_temp_beside(const std::string& path, const std::string& flag);
-/// Renames `temp` to `path` (and unregisters it); ComputeError("io_error") on failure.
+/// Renames `temp` to `path` (and unregisters it); ComputeError(ErrorCode::io_error) on failure.
 void commit_temp(const std::string& temp, const std::string& path);
 /// Image outputs (one or more files named after `path`, e.g. x.png or x.V.exr + x.R.exr):
 /// `write(temp_path)` writes under a temporary name with the same extension and returns the
@@ -49,10 +49,10 @@ void commit_temp(const std::string& temp, const std::string& path);
 /// that `path`'s folder exists and is writable (InputError "cannot_write" naming `flag`).
 std::vector<std::string> write_images_via_temp(const std::string& path, const std::string& flag,
                                                const std::function<std::vector<std::string>(const std::string&)>& write);
-/// InputError("cannot_write", flag) unless `path` could be created: its folder exists and is
+/// InputError(ErrorCode::io_error, flag) unless `path` could be created: its folder exists and is
 /// writable, and `path` is not a folder.
 void check_output_path(const std::string& path, const std::string& flag);
-/// Throws ComputeError("io_error") if `os` has failed; `what` names the output.
+/// Throws ComputeError(ErrorCode::io_error) if `os` has failed; `what` names the output.
 void check_stream(std::ostream& os, const std::string& what);
 
 }  // namespace glint::cli

@@ -35,14 +35,14 @@ OutputFolder::OutputFolder(const std::string& dir, const std::string& flag) : di
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (!fs::is_directory(dir_, ec))
-    throw InputError("cannot_write", flag, "cannot create the output folder '" + printable(dir_) + "'");
+    throw InputError(ErrorCode::io_error, flag, "cannot create the output folder '" + printable(dir_) + "'");
   const std::string lock = (fs::path(dir_) / ".glint.lock").string();
   fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-  if (fd_ < 0) throw InputError("cannot_write", flag, "cannot write in '" + printable(dir_) + "': " + std::strerror(errno));
+  if (fd_ < 0) throw InputError(ErrorCode::io_error, flag, "cannot write in '" + printable(dir_) + "': " + std::strerror(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     ::close(fd_);
     fd_ = -1;
-    throw InputError("output_busy", flag, "another glint run is writing to '" + printable(dir_) +
+    throw InputError(ErrorCode::output_busy, flag, "another glint run is writing to '" + printable(dir_) +
                                               "'; wait for it to finish or choose another --out");
   }
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The output folder of one `glint simulate` run (issue #11, items 4 and 7):
 //  - a lock (flock on DIR/.glint.lock) held for the whole run: a second run into the same
-//    folder fails at once with InputError("output_busy", "--out") instead of mixing bytes;
+//    folder fails at once with InputError(ErrorCode::output_busy, "--out") instead of mixing bytes;
 //  - supersede(): before the run, the files a previous run left (those its manifest.json lists,
 //    and the known names lightcurve.csv/.json/.png and frames/frame_*) are removed, so nothing
 //    in the folder looks current that this run did not write;

@@ -17,7 +17,7 @@ struct VisibilityLimits {
 
 /// Flags from the geometry: umbra (nu == 0), penumbra (0 < nu < 1), below_horizon (el < 0),
 /// below_min_elevation (0 <= el < min), daylight (Sun elevation > limit). Throws
-/// std::invalid_argument for nu outside [0, 1] or non-finite angles.
+/// InternalError for nu outside [0, 1] or non-finite angles.
 std::uint32_t visibility_flags(double sunlit_fraction, double el_deg, double sun_el_deg, const VisibilityLimits& limits);
 
 /// The sample of one band — the per-band rule. On an epoch flagged unobservable by the geometry

@@ -41,7 +41,7 @@ std::shared_ptr<const OrbitPropagator> check_orbit(const OrbitSpec& orbit) {
   } catch (const InputError& e) {
     rethrow_at(e, "/orbit/tle");
   } catch (const ComputeError& e) {
-    throw InputError("invalid_tle", "/orbit/tle", std::string("SGP4 cannot initialise these elements: ") + e.what());
+    throw InputError(ErrorCode::invalid_tle, "/orbit/tle", std::string("SGP4 cannot initialise these elements: ") + e.what());
   }
 }
 
@@ -100,7 +100,7 @@ std::pair<double, double> check_orbit_over_span(const Scenario& s, std::shared_p
       if (k == 0) tau_first = g.light_time_s;
       tau_last = g.light_time_s;
     } catch (const ComputeError& e) {
-      throw InputError("orbit_fails", where, "the orbit cannot be propagated to " + iso(s.time.start + t) + " (" + e.what() +
+      throw InputError(ErrorCode::out_of_range, where, "the orbit cannot be propagated to " + iso(s.time.start + t) + " (" + e.what() +
                                                  "); its epoch is " + iso(orbit->epoch()) +
                                                  " — use elements closer to the span, or a span before the decay");
     }
@@ -119,7 +119,7 @@ void check_articulation_tables(const Scenario& s) {
       std::ostringstream os;
       os << "the table covers t_s in [" << lo << ", " << hi << "] s but the run needs [" << span.first_s << ", "
          << span.last_s << "] s (t_s of the light curve, exposures included)";
-      throw InputError("table_too_short", "/object/articulation/" + joint + "/t_s", os.str());
+      throw InputError(ErrorCode::out_of_range, "/object/articulation/" + joint + "/t_s", os.str());
     }
   }
 }
@@ -136,7 +136,7 @@ void check_attitude_table(const Scenario& s, const AttitudeConfig& cfg, std::pai
   const Span span = time_span(s.time);
   const Epoch need_first = s.time.start + span.first_s - tau.first, need_last = s.time.start + span.last_s - tau.second;
   if (need_first < table->first_epoch() || table->last_epoch() < need_last)
-    throw InputError("table_too_short", "/attitude/file",
+    throw InputError(ErrorCode::out_of_range, "/attitude/file",
                      "the attitude table covers " + iso(table->first_epoch()) + " to " + iso(table->last_epoch()) +
                          " but the run needs " + format_iso8601_utc(need_first, 3) + " to " + format_iso8601_utc(need_last, 3) +
                          " (emission times: epochs minus the light time, exposures included)");

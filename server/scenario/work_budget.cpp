@@ -50,7 +50,7 @@ void check_work_budget(const WorkEstimate& w, double max_path_samples) {
   if (w.path_samples <= max_path_samples) return;
   char limit[64];
   std::snprintf(limit, sizeof limit, "%.3g", max_path_samples);
-  throw InputError("budget_exceeded", "/render",
+  throw InputError(ErrorCode::budget_exceeded, "/render",
                    "estimated work " + describe(w) + " exceeds the budget of " + limit +
                        " path samples (docs/limits.md); lower render.resolution, spp/max_spp or the number of epochs, "
                        "or pass --force to run it anyway");

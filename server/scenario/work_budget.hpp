@@ -27,7 +27,7 @@ inline constexpr double kDefaultMaxPathSamples = 1e12;
 WorkEstimate estimate_work(const Scenario& scenario);
 /// One line for people: "7 epochs x 1 sub-sample x 256 pixels x 4 spp = 7.17e+03 path samples".
 std::string describe(const WorkEstimate& w);
-/// InputError("budget_exceeded", "/render", …) when path_samples > max_path_samples.
+/// InputError(ErrorCode::budget_exceeded, "/render", …) when path_samples > max_path_samples.
 void check_work_budget(const WorkEstimate& w, double max_path_samples = kDefaultMaxPathSamples);
 
 }  // namespace glint::server

@@ -54,7 +54,7 @@ std::string import_error(const fs::path& file) {
   try {
     import_mesh(file.string(), "/parts/0/mesh");
   } catch (const glint::InputError& e) {
-    return e.code() + ": " + e.what();
+    return std::string(e.code_name()) + ": " + e.what();
   }
   return "accepted";
 }
@@ -120,7 +120,7 @@ TEST_CASE("mesh files cannot reach outside the model's folder", "[mesh][hardenin
     import_mesh("/dev/zero", "/parts/0/mesh");
     FAIL("accepted /dev/zero");
   } catch (const glint::InputError& e) {
-    CHECK(e.code() == "not_a_regular_file");
+    CHECK(e.code_name() == "not_a_regular_file");
   }
   // model.json mesh paths stay inside too.
   std::ofstream(dir / "model" / "model.json") << R"({"format": "glint.model/1", "name": "m", "description": "d",
@@ -130,7 +130,7 @@ TEST_CASE("mesh files cannot reach outside the model's folder", "[mesh][hardenin
     load_model_file((dir / "model" / "model.json").string());
     FAIL("accepted a mesh outside the folder");
   } catch (const glint::InputError& e) {
-    CHECK(e.code() == "path_outside_model");
+    CHECK(e.code_name() == "path_outside_model");
     CHECK(e.where().find("/parts/0/mesh") != std::string::npos);
   }
 }

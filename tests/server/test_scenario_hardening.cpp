@@ -23,7 +23,7 @@ InputError error_of(const json& doc) {
     return e;
   }
   FAIL("accepted");
-  return InputError("", "", "");
+  return InputError(ErrorCode::invalid_value, "", "");
 }
 json with_state(const std::vector<double>& r, const std::vector<double>& v) {
   json d = minimal();
@@ -46,7 +46,7 @@ TEST_CASE("seeds cover the full unsigned 64-bit range exactly", "[scenario][hard
   // Other integers are not clamped either: a literal above INT64_MAX is out of range.
   d = minimal();
   d["render"]["spp"] = ~std::uint64_t(0);
-  CHECK(error_of(d).code() == "out_of_range");
+  CHECK(error_of(d).code_name() == "out_of_range");
 }
 
 TEST_CASE("state vectors must be bound orbits above the surface", "[scenario][hardening]") {
