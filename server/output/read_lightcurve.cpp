@@ -83,8 +83,8 @@ PlotSeries read_plot_series_csv(const std::string& path) {
     }
     try {
       s.flags.push_back(parse_flags(cells[flags_col]));
-    } catch (const std::invalid_argument& e) {
-      throw InputError(ErrorCode::invalid_value, where + " flags", printable(e.what()));
+    } catch (const InputError& e) {
+      throw InputError(e.code(), where + " flags", printable(e.message()));
     }
   }
   return s;

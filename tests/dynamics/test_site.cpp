@@ -47,7 +47,8 @@ TEST_CASE("site list has the photometry observatories and rejects unknown names"
 
 TEST_CASE("explicit site coordinates are range checked", "[site]") {
   CHECK_THROWS_AS(Site::from_degrees("x", 91.0, 0, 0), InputError);
-  CHECK_THROWS_AS(Site::from_degrees("x", 0, 360.0, 0), InputError);
+  CHECK_THROWS_AS(Site::from_degrees("x", 0, 360.5, 0), InputError);
+  CHECK(Site::from_degrees("x", 0, 360.0, 0).lon_rad == 0.0);  // 360 is 0, as the schema says (docs/limits.md)
   CHECK_THROWS_AS(Site::from_degrees("x", 0, 0, 20000.0), InputError);
   CHECK_THROWS_AS(Site::from_degrees("x", std::nan(""), 0, 0), InputError);
   Site s = Site::from_degrees("x", 10.0, 350.0, 0.0);
