@@ -20,6 +20,7 @@
 #include "dynamics/util/json_reader.hpp"
 #include "server/cli/commands.hpp"
 #include "glint/version.hpp"
+#include "server/cli/output_file.hpp"
 #include "server/cli/global_options.hpp"
 #include "server/output/table_writer.hpp"
 #include "renderer/model/articulation.hpp"
@@ -38,9 +39,11 @@ struct AttitudeCommandOptions {
 void run_attitude(const AttitudeCommandOptions& opt, const GlobalOptions& global) {
   const std::string assets = assets_dir(global);
   const server::Scenario scenario = server::load_scenario_file(opt.scenario);
-  server::ScenarioReferences refs = server::check_scenario_references(scenario, assets);
-  const render::Model& model = refs.object.model;
-  server::AttitudeSetup setup = server::make_attitude_setup(scenario, model, render::default_angles(model), refs.curve.orbit);
+  // Not the dense-history budget: this command streams the propagation.
+  server::ObjectReferences object = server::check_object_references(scenario, assets);
+  server::CurveReferences curve = server::check_curve_references(scenario, assets);
+  const render::Model& model = object.model;
+  server::AttitudeSetup setup = server::make_attitude_setup(scenario, model, render::default_angles(model), curve.orbit);
   const RigidBody& body = setup.body;
   const auto& env = setup.environment;
   const AttitudeConfig& cfg = setup.config;
@@ -83,12 +86,8 @@ void run_attitude(const AttitudeCommandOptions& opt, const GlobalOptions& global
     for (double t : times) states.push_back(source->at(start + t));
   }
 
-  std::ofstream file;
-  if (!opt.output.out.empty()) {
-    file.open(opt.output.out);
-    if (!file) throw InputError(ErrorCode::invalid_value, "--out", "cannot write " + opt.output.out);
-  }
-  std::ostream& out = opt.output.out.empty() ? std::cout : file;
+  OutputFile output(opt.output.out, "--out");  // temp file + rename: an error never truncates an earlier file
+  std::ostream& out = output.open();
   // The attitude table (server/output/table_writer.hpp), spelled as the light curve spells it.
   static const std::vector<std::string> cols = {
       "epoch_utc", "t_s", "q_w", "q_x", "q_y", "q_z", "omega_body_x_rad_s", "omega_body_y_rad_s", "omega_body_z_rad_s",
@@ -125,6 +124,7 @@ void run_attitude(const AttitudeCommandOptions& opt, const GlobalOptions& global
     out << line;
   }
   out << table.tail({{"glint_version", kVersion}, {"scenario", scenario.source}});
+  output.commit();
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <tbb/info.h>
 
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -14,6 +15,7 @@
 
 #include "dynamics/core/constants.hpp"
 #include "dynamics/core/error.hpp"
+#include "dynamics/util/input_file.hpp"
 #include "dynamics/core/log.hpp"
 #include "dynamics/geometry/geometry.hpp"
 #include "dynamics/orbit/orbit_propagator.hpp"
@@ -23,6 +25,7 @@
 #include "glint/version.hpp"
 #include "server/cli/global_options.hpp"
 #include "server/output/table_writer.hpp"
+#include "server/cli/output_file.hpp"
 #include "server/pipeline/scenario_objects.hpp"
 #include "server/scenario/scenario_check.hpp"
 
@@ -51,11 +54,7 @@ struct GeometryArgs {
 };
 
 std::string read_file(const std::string& path, const std::string& flag) {
-  std::ifstream f(path);
-  if (!f) throw InputError(ErrorCode::file_not_found, flag, "cannot open '" + path + "'");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  return read_input_file(path, flag, "file");
 }
 
 Tle select_tle(const GeometryArgs& a) {
@@ -86,9 +85,14 @@ Site select_site(const GeometryArgs& a, const GlobalOptions& g) {
   return Site::from_degrees("custom", a.lat_deg, a.lon_deg, a.alt_m, "--lat-deg/--lon-deg/--alt-m");
 }
 
-// The geometry table (server/output/table_writer.hpp): one row per epoch, t_s from the grid.
-void write_rows(std::ostream& os, const std::vector<EpochGeometry>& rows, const std::vector<double>& t_s,
-                const std::string& format, const nlohmann::json& metadata) {
+// Rows are computed and written this many at a time, so memory stays bounded for long spans.
+constexpr std::size_t kGeometryChunk = 1 << 16;
+
+// The geometry table (server/output/table_writer.hpp): one row per epoch; epoch_of(i) and t_s(i)
+// give row i's epoch and grid offset.
+void write_geometry(std::ostream& os, const GeometryCalculator& calc, const std::function<Epoch(std::size_t)>& epoch_of,
+                    const std::function<double(std::size_t)>& t_s, std::size_t n, const std::string& format,
+                    const nlohmann::json& metadata) {
   static const std::vector<std::string> cols = {
       "epoch_utc", "t_s", "r_sat_gcrs_x_m", "r_sat_gcrs_y_m", "r_sat_gcrs_z_m", "v_sat_gcrs_x_mps",
       "v_sat_gcrs_y_mps", "v_sat_gcrs_z_mps", "r_sun_gcrs_x_m", "r_sun_gcrs_y_m", "r_sun_gcrs_z_m",
@@ -100,31 +104,53 @@ void write_rows(std::ostream& os, const std::vector<EpochGeometry>& rows, const 
                                 "glint-geometry/1", cols);
   os << table.head();
   std::string line;
-  for (size_t r = 0; r < rows.size(); ++r) {
-    const EpochGeometry& g = rows[r];
-    line.clear();
-    auto row = table.row(line, r);
-    row.text(format_iso8601_utc(g.t_obs, 6));
-    row.number(t_s[r]);
-    for (int k = 0; k < 3; ++k) row.number(g.r_sat_gcrs_m[k]);
-    for (int k = 0; k < 3; ++k) row.number(g.v_sat_gcrs_mps[k]);
-    for (int k = 0; k < 3; ++k) row.number(g.r_sun_gcrs_m[k]);
-    for (int k = 0; k < 3; ++k) row.number(g.r_obs_gcrs_m[k]);
-    row.number(g.az_rad * kDeg);
-    row.number(g.el_rad * kDeg);
-    row.number(g.range_m);
-    row.number(g.airmass);  // NaN below the horizon: no value
-    row.number(g.phase_angle_rad * kDeg);
-    row.number(g.sunlit_fraction);
-    row.number(g.sun_el_rad * kDeg);
-    row.number(g.light_time_s);
-    for (int k = 0; k < 3; ++k) row.number(g.sat_to_sun_gcrs[k]);
-    for (int k = 0; k < 3; ++k) row.number(g.sat_to_obs_gcrs[k]);
-    row.number(g.sun_distance_m);
-    row.end();
-    os << line;
+  std::vector<Epoch> epochs;
+  for (std::size_t i0 = 0; i0 < n && os; i0 += kGeometryChunk) {  // a failed stream: commit() reports it
+    epochs.clear();
+    for (std::size_t i = i0; i < std::min(n, i0 + kGeometryChunk); ++i) epochs.push_back(epoch_of(i));
+    const std::vector<EpochGeometry> rows = calc.at_many(epochs);
+    for (size_t k = 0; k < rows.size(); ++k) {
+      const EpochGeometry& g = rows[k];
+      line.clear();
+      auto row = table.row(line, i0 + k);
+      row.text(format_iso8601_utc(g.t_obs, 6));
+      row.number(t_s(i0 + k));
+      for (int c = 0; c < 3; ++c) row.number(g.r_sat_gcrs_m[c]);
+      for (int c = 0; c < 3; ++c) row.number(g.v_sat_gcrs_mps[c]);
+      for (int c = 0; c < 3; ++c) row.number(g.r_sun_gcrs_m[c]);
+      for (int c = 0; c < 3; ++c) row.number(g.r_obs_gcrs_m[c]);
+      row.number(g.az_rad * kDeg);
+      row.number(g.el_rad * kDeg);
+      row.number(g.range_m);
+      row.number(g.airmass);  // NaN below the horizon: no value
+      row.number(g.phase_angle_rad * kDeg);
+      row.number(g.sunlit_fraction);
+      row.number(g.sun_el_rad * kDeg);
+      row.number(g.light_time_s);
+      for (int c = 0; c < 3; ++c) row.number(g.sat_to_sun_gcrs[c]);
+      for (int c = 0; c < 3; ++c) row.number(g.sat_to_obs_gcrs[c]);
+      row.number(g.sun_distance_m);
+      row.end();
+      os << line;
+    }
   }
   os << table.tail(metadata);
+}
+
+// Most rows one --teme element set may print, as the normal path (docs/limits.md).
+constexpr double kMaxGeometryRows = 1e8;
+
+// A START:STOP:STEP range must end and must advance: a step below ulp(t) never does (issue #11, item 11).
+void check_time_range(double start, double stop, double step, const std::string& where) {
+  if (!std::isfinite(start) || !std::isfinite(stop) || !std::isfinite(step))
+    throw InputError(ErrorCode::invalid_value, where, "start, stop and step must be finite numbers");
+  const double n = std::floor((stop - start) / step) + 1.0;
+  if (!(n <= kMaxGeometryRows))
+    throw InputError(ErrorCode::invalid_value, where, "more than 1e8 rows requested (" + std::to_string(n) + "); lengthen the step");
+  const double biggest = std::max(std::abs(start), std::abs(stop));
+  if (biggest + step == biggest || start + step == start)
+    throw InputError(ErrorCode::invalid_value, where, "the step is too small to advance the time (below the resolution of a double at " +
+                                                 std::to_string(biggest) + " min)");
 }
 
 // Verification-driver time list (testcpp.cpp): 0 first, then start..stop by step, and stop itself.
@@ -143,10 +169,11 @@ void parse_minutes(const std::string& s, double& a, double& b, double& c) {
   char x = 0, y = 0;
   std::istringstream is(s);
   if (!(is >> a >> x >> b >> y >> c) || x != ':' || y != ':' || !(c > 0) || b < a)
-    throw InputError(ErrorCode::invalid_value, "--minutes", "expected START:STOP:STEP in minutes with STEP > 0 and STOP ≥ START, got '" + s + "'");
+    throw InputError(ErrorCode::invalid_value, "--minutes", "expected START:STOP:STEP in minutes with STEP > 0 and STOP ≥ START, got '" + printable(s) + "'");
+  check_time_range(a, b, c, "--minutes");
 }
 
-void run_teme(const GeometryArgs& a, std::ostream& os) {
+void run_teme(const GeometryArgs& a, OutputFile& output) {
   if (a.tle_file.empty()) throw InputError(ErrorCode::missing_field, "--tle-file", "--teme reads element sets from --tle-file F");
   Sgp4Mode mode = a.mode == "a" ? Sgp4Mode::afspc : Sgp4Mode::improved;
   std::istringstream is(read_file(a.tle_file, "--tle-file"));
@@ -155,6 +182,7 @@ void run_teme(const GeometryArgs& a, std::ostream& os) {
   bool override_times = !a.minutes.empty();
   double m0 = 0, m1 = 0, mstep = 1;
   if (override_times) parse_minutes(a.minutes, m0, m1, mstep);
+  std::ostream& os = output.open();  // only once the arguments are good
   char buf[256];
   while (std::getline(is, line)) {
     ++n;
@@ -174,13 +202,16 @@ void run_teme(const GeometryArgs& a, std::ostream& os) {
       log::warn(a.tle_file, ": element set ", tle.catalog_number, " has a checksum mismatch (accepted in --teme verification mode)");
     std::vector<double> times;
     if (override_times) {
-      for (double t = m0; t <= m1 + 1e-9; t += mstep) times.push_back(t);
+      const std::size_t n = static_cast<std::size_t>(std::floor((m1 + 1e-9 - m0) / mstep)) + 1;
+      times.reserve(n);
+      for (std::size_t i = 0; i < n; ++i) times.push_back(m0 + static_cast<double>(i) * mstep);
     } else {
       std::istringstream ex(extra);
       double s0, s1, st;
       if (!(ex >> s0 >> s1 >> st) || !(st > 0))
         throw InputError(ErrorCode::invalid_value, a.tle_file + ": line " + std::to_string(n) + ", columns 70-",
                          "expected start, stop and step minutes after column 69 (or give --minutes START:STOP:STEP)");
+      check_time_range(s0, s1, st, a.tle_file + ": line " + std::to_string(n) + ", columns 70-");
       times = verification_times(s0, s1, st);
     }
     Sgp4 sat(tle.sgp4_elements(), Sgp4Gravity::wgs72, mode);
@@ -202,15 +233,12 @@ void run_teme(const GeometryArgs& a, std::ostream& os) {
 }
 
 void run(const GeometryArgs& a, const GlobalOptions& g) {
-  std::ofstream file;
-  std::ostream* os = &std::cout;
-  if (!a.out.out.empty()) {
-    file.open(a.out.out);
-    if (!file) throw InputError(ErrorCode::io_error, "--out", "cannot write '" + a.out.out + "'");
-    os = &file;
-  }
+  // Written to a temporary file and renamed at the end: a bad argument or a failure never
+  // truncates an earlier FILE (issue #11, item 6).
+  OutputFile output(a.out.out, "--out");
   if (a.teme) {
-    run_teme(a, *os);
+    run_teme(a, output);
+    output.commit();
     return;
   }
   int threads = a.threads > 0 ? a.threads : static_cast<int>(tbb::info::default_concurrency());
@@ -220,10 +248,10 @@ void run(const GeometryArgs& a, const GlobalOptions& g) {
     server::Scenario sc = server::load_scenario_file(a.scenario);
     server::ScenarioReferences refs = server::check_scenario_references(sc, assets_dir(g));
     GeometryCalculator calc(refs.curve.orbit, refs.curve.site);
-    std::vector<Epoch> epochs;
-    for (double t : sc.time.offsets_s) epochs.push_back(sc.time.start + t);
-    write_rows(*os, calc.at_many(epochs), sc.time.offsets_s, a.out.format,
-               {{"glint_version", kVersion}, {"scenario", sc.source}});
+    const std::vector<double>& t = sc.time.offsets_s;
+    write_geometry(output.open(), calc, [&](std::size_t i) { return sc.time.start + t[i]; }, [&](std::size_t i) { return t[i]; },
+                   t.size(), a.out.format, {{"glint_version", kVersion}, {"scenario", sc.source}});
+    output.commit();
     return;
   }
   Tle tle = select_tle(a);
@@ -248,12 +276,11 @@ void run(const GeometryArgs& a, const GlobalOptions& g) {
   log::info("geometry: ", tle.name.empty() ? std::to_string(tle.catalog_number) : tle.name, " from ", site.name, ", ",
             nrows, " rows");
 
-  std::vector<Epoch> epochs(nrows);
-  std::vector<double> t_s(nrows);
-  for (size_t i = 0; i < nrows; ++i) epochs[i] = start + (t_s[i] = static_cast<double>(i) * a.cadence_s);
   nlohmann::json site_json = {{"name", site.name}, {"lat_deg", site.lat_rad * kDeg}, {"lon_deg", site.lon_rad * kDeg}, {"alt_m", site.alt_m}};
-  write_rows(*os, calc.at_many(epochs), t_s, a.out.format,
-             {{"glint_version", kVersion}, {"tle", {tle.line1, tle.line2}}, {"site", site_json}, {"light_time", opt.light_time}});
+  const auto t_of = [&](std::size_t i) { return static_cast<double>(i) * a.cadence_s; };
+  write_geometry(output.open(), calc, [&](std::size_t i) { return start + t_of(i); }, t_of, nrows, a.out.format,
+                 {{"glint_version", kVersion}, {"tle", {tle.line1, tle.line2}}, {"site", site_json}, {"light_time", opt.light_time}});
+  output.commit();
 }
 }  // namespace
 
@@ -266,9 +293,9 @@ Command add_geometry_command(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--tle-file", args->tle_file, "File with element sets (2- or 3-line)");
   sub->add_option("--norad", args->norad, "Catalogue number to pick from --tle-file");
   sub->add_option("--site", args->site, "Observer site by name (assets/sites.json)");
-  sub->add_option("--lat-deg", args->lat_deg, "Observer WGS-84 latitude [deg]");
-  sub->add_option("--lon-deg", args->lon_deg, "Observer east longitude [deg]");
-  sub->add_option("--alt-m", args->alt_m, "Observer height above the WGS-84 ellipsoid [m]");
+  sub->add_option("--lat-deg", args->lat_deg, "Observer WGS-84 latitude [deg]")->check(finite_number());
+  sub->add_option("--lon-deg", args->lon_deg, "Observer east longitude [deg]")->check(finite_number());
+  sub->add_option("--alt-m", args->alt_m, "Observer height above the WGS-84 ellipsoid [m]")->check(finite_number());
   sub->add_option("--start", args->start, "First epoch, ISO-8601 UTC (default: the element-set epoch)");
   sub->add_option("--duration-s", args->duration_s, "Time span [s]")->capture_default_str();
   sub->add_option("--cadence-s", args->cadence_s, "Step between rows [s]")->capture_default_str();

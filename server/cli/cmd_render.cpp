@@ -31,6 +31,7 @@
 #include "renderer/scene/primitives.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/global_options.hpp"
+#include "server/cli/output_file.hpp"
 #include "server/pipeline/scenario_objects.hpp"
 #include "server/pipeline/simulation.hpp"
 #include "server/cli/render_model.hpp"
@@ -220,12 +221,13 @@ void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
     draw_debug_view(o, sim.model(), sim.assets()->materials, sc.render, f.pose, {f.sun_dir_body, f.obs_dir_body, std::nullopt},
                     t, out);
   } else if (!o.out.out.empty()) {
-    out["images"] = write_frame(o.out.out, images, image_options(o));
+    out["images"] = write_images_via_temp(o.out.out, "--out", [&](const std::string& t) { return write_frame(t, images, image_options(o)); });
   }
   std::cout << out.dump(2) << "\n";
 }
 
 void run(const GlobalOptions& g, const RenderOptions& o) {
+  if (!o.out.out.empty()) check_output_path(o.out.out, "--out");  // before any rendering: exit 2, as every command
   if (!o.scenario.empty()) return run_scenario(g, o);
   if (!o.epoch.empty()) throw InputError(ErrorCode::missing_field, "--epoch", "needs --scenario");
   for (auto [value, flag] : {std::pair{&o.model, "--model"}, {&o.sun_dir, "--sun-dir"}, {&o.obs_dir, "--obs-dir"}})
@@ -275,7 +277,7 @@ void run(const GlobalOptions& g, const RenderOptions& o) {
   const RenderResult r = engine->render(rm.pose, view, 0, o.out.out.empty() ? nullptr : &images);
 
   json out = summary(engine_name, o.model, s, r, sun, obs, s.seed);
-  if (!o.out.out.empty()) out["images"] = write_frame(o.out.out, images, image_options(o));
+  if (!o.out.out.empty()) out["images"] = write_images_via_temp(o.out.out, "--out", [&](const std::string& t) { return write_frame(t, images, image_options(o)); });
   std::cout << out.dump(2) << "\n";
 }
 

@@ -1,4 +1,4 @@
-// Every JSON file Glint reads reports syntax errors at file:line:column (dynamics/util/json_text).
+// Every JSON file Glint reads reports syntax errors at file:line:column (dynamics/util/json_parse).
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -6,7 +6,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "dynamics/site/site.hpp"
-#include "dynamics/util/json_text.hpp"
+#include "dynamics/util/json_parse.hpp"
 
 namespace fs = std::filesystem;
 using glint::ErrorCode;
@@ -17,7 +17,7 @@ namespace {
 const char* kBroken = "{\n  \"a\": 1,\n  \"b\": ]\n}";
 
 fs::path scratch(const std::string& tag) {
-  const fs::path d = fs::temp_directory_path() / ("glint_json_text_" + tag);
+  const fs::path d = fs::temp_directory_path() / ("glint_json_files_" + tag);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -35,18 +35,18 @@ TEST_CASE("parse_json_text: syntax errors at origin:line:column", "[json]") {
   }
 }
 
-TEST_CASE("read_json_file: missing file and syntax errors", "[json]") {
+TEST_CASE("parse_json_file: missing file and syntax errors", "[json]") {
   const fs::path d = scratch("read");
   try {
-    glint::read_json_file((d / "none.json").string(), "cannot open the thing");
+    glint::parse_json_file((d / "none.json").string(), "thing");
     FAIL("no error");
   } catch (const InputError& e) {
     CHECK(e.code() == ErrorCode::file_not_found);
-    CHECK(e.message() == "cannot open the thing");
+    CHECK(e.message().find("cannot open the thing") == 0);
   }
   std::ofstream(d / "bad.json") << kBroken;
   try {
-    glint::read_json_file((d / "bad.json").string(), "cannot open the thing");
+    glint::parse_json_file((d / "bad.json").string(), "thing");
     FAIL("no error");
   } catch (const InputError& e) {
     CHECK(e.code() == ErrorCode::invalid_json);
