@@ -1,10 +1,12 @@
 # glint_server: scenario schema, simulate pipeline, surveys, CLI commands.
 glint_add_library(glint_server ${CMAKE_CURRENT_SOURCE_DIR})
-# The HTTP service (server/http, server/service) is its own library, so only it links the
-# HTTP, TLS and SQLite libraries.
+# The HTTP service (server/http, server/service) is its own code, so only it links the HTTP,
+# TLS and SQLite libraries; `glint serve`'s flags, its settings and the module loader stay here.
 get_target_property(_server_srcs glint_server SOURCES)
 list(FILTER _server_srcs EXCLUDE REGEX ".*/server/(http|service)/.*")
-set_target_properties(glint_server PROPERTIES SOURCES "${_server_srcs}")
+set(_serve_cli_srcs ${CMAKE_CURRENT_SOURCE_DIR}/service/cmd_serve.cpp ${CMAKE_CURRENT_SOURCE_DIR}/service/service_config.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/service/serve_module_loader.cpp)
+set_target_properties(glint_server PROPERTIES SOURCES "${_server_srcs};${_serve_cli_srcs}")
 target_link_libraries(glint_server PUBLIC glint_renderer CLI11::CLI11 opencv_core
   PRIVATE TBB::tbb opencv_imgproc PkgConfig::FFTW3)
 
@@ -13,11 +15,28 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json GLINT_OPENAPI_JSON)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/openapi_json.hpp.in ${CMAKE_BINARY_DIR}/generated/glint/openapi_json.hpp @ONLY)
 
+# The service is compiled once (position-independent) into the module glint_service.so, which
+# `glint serve` loads (docs/architecture.md, "Modules"), and into the static glint_service the
+# service tests and bench_http link.
 file(GLOB_RECURSE _service_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/http/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/service/*.cpp)
-add_library(glint_service STATIC ${_service_srcs})
+list(REMOVE_ITEM _service_srcs ${_serve_cli_srcs})
+add_library(glint_service_objects OBJECT ${_service_srcs})
+set_target_properties(glint_service_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(glint_service_objects PRIVATE glint_server cpprestsdk::cpprest OpenSSL::SSL SQLite::SQLite3)
+add_library(glint_service STATIC $<TARGET_OBJECTS:glint_service_objects>)
 target_link_libraries(glint_service PUBLIC glint_server
   PRIVATE cpprestsdk::cpprest OpenSSL::SSL OpenSSL::Crypto SQLite::SQLite3)
+add_library(glint_service_module MODULE $<TARGET_OBJECTS:glint_service_objects>)
+target_link_libraries(glint_service_module PRIVATE cpprestsdk::cpprest OpenSSL::SSL OpenSSL::Crypto SQLite::SQLite3 TBB::tbb)
+set_target_properties(glint_service_module PROPERTIES OUTPUT_NAME glint_service PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# The executable carries every Glint object (whole archives) and exports their symbols, so the
+# modules resolve Glint's code and state from it: one copy of every global in the process.
 add_executable(glint cli/main.cpp)
-target_link_libraries(glint PRIVATE glint_service)
-set_target_properties(glint PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_link_libraries(glint PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,glint_server>"
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,glint_renderer>" "$<LINK_LIBRARY:WHOLE_ARCHIVE,glint_dynamics>")
+set_target_properties(glint PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin ENABLE_EXPORTS ON
+  LINK_LIBRARY_OVERRIDE_glint_renderer WHOLE_ARCHIVE LINK_LIBRARY_OVERRIDE_glint_dynamics WHOLE_ARCHIVE)
+# Building glint builds the modules it loads.
+add_dependencies(glint glint_raster_module glint_service_module)

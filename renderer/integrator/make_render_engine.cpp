@@ -1,9 +1,7 @@
 #include "renderer/integrator/make_render_engine.hpp"
 
 #include "dynamics/core/error.hpp"
-#if GLINT_HAVE_RASTER
-#include "renderer/raster/raster_engine.hpp"
-#endif
+#include "renderer/raster/raster_module.hpp"
 
 namespace glint::render {
 
@@ -31,9 +29,7 @@ void validate_engine_settings(const std::string& engine, const RenderSettings& s
 std::unique_ptr<RenderEngine> make_render_engine(const std::string& name, const Model& model,
                                                  const MaterialLibrary& materials, const RenderSettings& settings) {
   validate_engine_settings(name, settings);
-#if GLINT_HAVE_RASTER
-  if (name == "raster") return make_raster_engine(model, materials, settings);
-#endif
+  if (name == "raster") return raster_module().make_engine(model, materials, settings);  // loads glint_raster.so
   return make_path_tracer(model, materials, settings);
 }
 

@@ -25,7 +25,7 @@
 #include "renderer/integrator/make_render_engine.hpp"
 #include "renderer/model/mass_properties.hpp"
 #if GLINT_HAVE_RASTER
-#include "renderer/raster/raster_engine.hpp"
+#include "renderer/raster/raster_module.hpp"
 #endif
 #include "renderer/material/material.hpp"
 #include "renderer/scene/primitives.hpp"
@@ -155,7 +155,8 @@ void draw_debug_view(const RenderOptions& o, const Model& model, const MaterialL
     throw InputError(ErrorCode::invalid_value, "--out", "a view is written as PNG: expected FILE.png, got '" + o.out.out + "'");
   RenderSettings rs = s;
   rs.earthshine = false;  // the raster engine draws direct sunlight only
-  const auto engine = make_raster_engine(model, materials, rs);
+  const RasterModule& raster = raster_module();  // loads glint_raster.so
+  const auto engine = raster.make_engine(model, materials, rs);
   const RenderResult r = engine->render(pose, view, 0, nullptr);
   OverlayInfo info;
   info.text = text.lines;
@@ -174,7 +175,7 @@ void draw_debug_view(const RenderOptions& o, const Model& model, const MaterialL
     }
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const RgbImage img = engine->draw_view(kind, pose, view, info);
+  const RgbImage img = raster.draw_view(*engine, kind, pose, view, info);
   write_png_rgb(o.out.out, img.width, img.height, img.rgb);
   out["view"] = o.view;
   out["images"] = {o.out.out};
