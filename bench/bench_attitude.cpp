@@ -7,6 +7,8 @@
 #include "dynamics/attitude/torque_free.hpp"
 #include "dynamics/environment/geopotential.hpp"
 #include "dynamics/environment/igrf.hpp"
+#include "dynamics/environment/propagated_environment.hpp"
+#include "dynamics/orbit/tle.hpp"
 #include "dynamics/propagation/attitude_propagator.hpp"
 #include "dynamics/torques/aerodynamic.hpp"
 #include "dynamics/torques/eddy_current.hpp"
@@ -36,14 +38,16 @@ int main() {
   }
 
   // 2. Envisat perturbed propagation, baseline torques (GG EGM96 d/o 12 + eddy IGRF-14 + drag).
-  const KeplerElements el = kepler_from_tle(envisat::kTle1, envisat::kTle2);
+  // The product's environment: SGP4 from the TLE, the geometry layer's cached Sun and Earth orientation.
+  const Tle tle = parse_tle({envisat::kTle1, envisat::kTle2});
+  const Epoch epoch = tle.epoch;
   const double span = 86400.0;
-  auto env = std::make_shared<KeplerEnvironment>(el, el.epoch, span);
+  auto env = std::make_shared<PropagatedEnvironment>(make_orbit_from_tle(tle));
   const RigidBody body = RigidBody::from_inertia(envisat::inertia());
   auto field = std::make_shared<const Geopotential>(Geopotential::load(std::string(GLINT_ASSETS_DIR) + "/geopotential/egm96_deg12.txt", 12));
   const Igrf igrf = Igrf::load(std::string(GLINT_ASSETS_DIR) + "/igrf/IGRF14.shc");
   auto gg = std::make_shared<GeopotentialGravityGradient>(body, field);
-  auto eddy = std::make_shared<EddyCurrentTorque>(envisat::magnetic_tensor(), igrf, el.epoch, span);
+  auto eddy = std::make_shared<EddyCurrentTorque>(envisat::magnetic_tensor(), igrf, epoch, span);
   auto aero = std::make_shared<AerodynamicTorque>(envisat::facets());
   // Profile: cost of each piece of one right-hand-side evaluation.
   {
@@ -52,10 +56,10 @@ int main() {
     const Eigen::Vector3d w(0, 0, 0.05);
     double sink = 0;
     auto t0 = Clock::now();
-    for (int i = 0; i < n; ++i) sink += env->at(el.epoch + 0.4 * i).r_sat_gcrs_m.x();  // inside the 1-day table
-    std::printf("bench_attitude: profile: environment (Kepler + ERA + shadow) %.0f ns\n", seconds_since(t0) / n * 1e9);
-    const EnvironmentSample e = env->at(el.epoch);
-    const Epoch ep = el.epoch;
+    for (int i = 0; i < n; ++i) sink += env->at(epoch + 0.4 * i).r_sat_gcrs_m.x();  
+    std::printf("bench_attitude: profile: environment (SGP4 + cached Sun/ERA + shadow) %.0f ns\n", seconds_since(t0) / n * 1e9);
+    const EnvironmentSample e = env->at(epoch);
+    const Epoch ep = epoch;
     const TorqueInput in{ep, e, R, w};
     for (const auto& [label, tm] : {std::pair<const char*, const TorqueModel*>{"gravity gradient d/o 12", gg.get()},
                                     {"eddy current IGRF-14", eddy.get()}, {"aerodynamic 28 facets", aero.get()}}) {
@@ -67,9 +71,9 @@ int main() {
   }
   IntegratorConfig cfg;
   cfg.abs_tol = cfg.rel_tol = 1e-9;
-  AttitudePropagator prop(body, {gg, eddy, aero}, {}, cfg, env, el.epoch);
+  AttitudePropagator prop(body, {gg, eddy, aero}, {}, cfg, env, epoch);
   PropagatorState x0;
-  envisat::initial_state(*env, el.epoch, x0.q_BN, x0.omega_B);
+  envisat::initial_state(*env, epoch, x0.q_BN, x0.omega_B);
   const auto t0 = Clock::now();
   prop.run(x0, span, {span}, {});
   const double wall = seconds_since(t0);

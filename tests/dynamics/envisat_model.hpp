@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "dynamics/attitude/quaternion.hpp"
-#include "dynamics/environment/kepler_environment.hpp"
+#include "dynamics/environment/orbit_environment.hpp"
 #include "dynamics/torques/aerodynamic.hpp"
 
 namespace glint::envisat {

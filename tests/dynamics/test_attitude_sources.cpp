@@ -7,7 +7,7 @@
 
 #include "dynamics/attitude/attitude_config.hpp"
 #include "dynamics/core/error.hpp"
-#include "dynamics/environment/kepler_environment.hpp"
+#include "tests/dynamics/two_body_environment.hpp"
 
 using namespace glint;
 
@@ -49,11 +49,7 @@ TEST_CASE("tabulated source: SLERP is exact for constant-rate rotation; rate fro
 
 TEST_CASE("pointing laws: nadir and Sun boresight, orbit-rate body rate", "[attitude]") {
   const Epoch t0 = parse_iso8601_utc("2024-03-01T00:00:00Z");
-  KeplerElements el;
-  el.a_m = 7000e3;
-  el.i_rad = 0.9;
-  el.epoch = t0;
-  auto env = std::make_shared<KeplerEnvironment>(el, t0, 7200);
+  const auto env = test::circular_orbit_environment(t0, 7000e3, 0.9);
   const PointingSource nadir(PointingSource::Law::nadir, env, {}, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());
   const PointingSource sun(PointingSource::Law::sun, env, {}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
   const double n = std::sqrt(kEarthGM_m3ps2 / std::pow(7000e3, 3));

@@ -6,18 +6,12 @@
 #include "dynamics/attitude/attitude_config.hpp"
 #include "dynamics/attitude/tumbling_elements.hpp"
 #include "dynamics/core/error.hpp"
-#include "dynamics/environment/kepler_environment.hpp"
+#include "tests/dynamics/two_body_environment.hpp"
 
 using namespace glint;
 
 namespace {
-std::shared_ptr<KeplerEnvironment> geo_env(const Epoch& t0) {
-  KeplerElements el;
-  el.a_m = 42164e3;
-  el.i_rad = 0.2;
-  el.epoch = t0;
-  return std::make_shared<KeplerEnvironment>(el, t0, 86400);
-}
+std::shared_ptr<const OrbitEnvironment> geo_env(const Epoch& t0) { return test::circular_orbit_environment(t0, 42164e3, 0.2); }
 RigidBody goes() {
   Eigen::Matrix3d I;
   I << 3475.2, 54.6, 29.4, 54.6, 3526.4, -15.3, 29.4, -15.3, 980.9;
