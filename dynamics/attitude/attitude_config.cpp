@@ -69,8 +69,10 @@ void parse_initial(JsonReader& r, AttitudeConfig& c) {
 
 void parse_torques(JsonReader& t, TorquesConfig& c) {
   if (auto g = t.opt_object("gravity_gradient")) {
-    c.gravity_gradient = g->get_enum("model", {"point_mass", "geopotential"});
-    if (c.gravity_gradient == "geopotential") c.geopotential_degree = static_cast<int>(g->get_int("degree", 0, 12));
+    // Enumerator = index + 1: none is not a name a scenario can give.
+    const auto kind = g->get_enum_as<int>("model", gravity_gradient_model_names());
+    c.gravity_gradient = static_cast<GravityGradientModel>(kind + 1);
+    if (c.gravity_gradient == GravityGradientModel::geopotential) c.geopotential_degree = static_cast<int>(g->get_int("degree", 0, 12));
     g->finish();
   }
   if (auto s = t.opt_object("srp")) {
@@ -96,6 +98,7 @@ void parse_torques(JsonReader& t, TorquesConfig& c) {
 void parse_dissipation(JsonReader& d, DissipationConfig& c) {
   if (auto s = d.opt_object("slug")) {
     SlugDamper slug;
+    slug.pointer = s->pointer();
     slug.inertia_kgm2 = s->get_number("inertia_kgm2", Range::positive());
     slug.damping_kgm2ps = s->get_number("damping_kgm2ps", Range::non_negative());
     if (s->has("sigma0_radps")) slug.sigma0_B_radps = vec3(*s, "sigma0_radps");
@@ -104,6 +107,7 @@ void parse_dissipation(JsonReader& d, DissipationConfig& c) {
   }
   if (auto k = d.opt_object("kane_damper")) {
     KaneDamper kd;
+    kd.pointer = k->pointer();
     kd.inertia_kgm2 = k->get_number("inertia_kgm2", Range::positive());
     kd.damping_kgm2ps = k->get_number("damping_kgm2ps", Range::non_negative());
     if (k->has("omega0_radps")) kd.omega0_B_radps = vec3(*k, "omega0_radps");
@@ -114,7 +118,8 @@ void parse_dissipation(JsonReader& d, DissipationConfig& c) {
 }
 
 void parse_integrator(JsonReader& i, IntegratorConfig& c) {
-  c.method = i.opt_enum("method", {"dopri5", "rkf78"}).value_or("dopri5");
+  c.pointer = i.pointer();
+  c.method = i.opt_enum_as<IntegratorMethod>("method", integrator_method_names()).value_or(IntegratorMethod::dopri5);
   c.abs_tol = i.get_number_or("abs_tol", c.abs_tol, Range{1e-16, 1.0, false, false});
   c.rel_tol = i.get_number_or("rel_tol", c.rel_tol, Range{1e-16, 1.0, false, false});
   c.initial_step_s = i.get_number_or("initial_step_s", c.initial_step_s, Range::positive());
@@ -123,6 +128,22 @@ void parse_integrator(JsonReader& i, IntegratorConfig& c) {
 }
 
 }  // namespace
+
+const std::vector<std::string>& attitude_model_names() {
+  static const std::vector<std::string> names{"torque_free", "perturbed", "tabulated", "pointing"};
+  return names;
+}
+
+std::string_view to_string(AttitudeModel model) { return attitude_model_names()[static_cast<std::size_t>(model)]; }
+
+const std::vector<std::string>& gravity_gradient_model_names() {
+  static const std::vector<std::string> names{"point_mass", "geopotential"};
+  return names;
+}
+
+std::string_view to_string(GravityGradientModel model) {
+  return model == GravityGradientModel::none ? "none" : gravity_gradient_model_names()[static_cast<std::size_t>(model) - 1];
+}
 
 Eigen::Matrix3d parse_matrix3(const nlohmann::json& v, const std::string& pointer) {
   Eigen::Matrix3d m;
@@ -141,19 +162,21 @@ AttitudeConfig parse_attitude_config(const nlohmann::json& attitude, const std::
   JsonReader r(attitude, pointer);
   AttitudeConfig c;
   c.pointer = pointer;
-  c.model = r.get_enum("model", {"torque_free", "perturbed", "tabulated", "pointing"});
-  if (c.model == "torque_free" || c.model == "perturbed") {
+  c.model = r.get_enum_as<AttitudeModel>("model", attitude_model_names());
+  // Where the integrator's errors point when the scenario gives no "integrator" object.
+  c.integrator.pointer = r.at("integrator");
+  if (c.model == AttitudeModel::torque_free || c.model == AttitudeModel::perturbed) {
     parse_initial(r, c);
-    if (c.model == "perturbed") {
+    if (c.model == AttitudeModel::perturbed) {
       if (auto t = r.opt_object("torques")) parse_torques(*t, c.torques);
       if (auto d = r.opt_object("dissipation")) parse_dissipation(*d, c.dissipation);
       if (auto i = r.opt_object("integrator")) parse_integrator(*i, c.integrator);
     }
-  } else if (c.model == "tabulated") {
+  } else if (c.model == AttitudeModel::tabulated) {
     c.file = r.get_string("file");
   } else {
-    c.law = r.get_enum("law", {"inertial", "nadir", "sun"});
-    if (c.law == "inertial") {
+    c.law = r.get_enum_as<PointingSource::Law>("law", pointing_law_names());
+    if (c.law == PointingSource::Law::inertial) {
       c.q_inertial = quat(r, "q_bn");
     } else {
       if (r.has("boresight_body")) c.boresight_body = vec3(r, "boresight_body");
@@ -233,8 +256,8 @@ std::vector<std::shared_ptr<const TorqueModel>> make_torques(const AttitudeConfi
   std::vector<std::shared_ptr<const TorqueModel>> t;
   const TorquesConfig& c = cfg.torques;
   const std::string at = cfg.pointer + "/torques";
-  if (c.gravity_gradient == "point_mass") t.push_back(std::make_shared<PointMassGravityGradient>(body));
-  if (c.gravity_gradient == "geopotential") {
+  if (c.gravity_gradient == GravityGradientModel::point_mass) t.push_back(std::make_shared<PointMassGravityGradient>(body));
+  if (c.gravity_gradient == GravityGradientModel::geopotential) {
     auto field = std::make_shared<const Geopotential>(
         c.geopotential_degree == 0 ? Geopotential::central()
                                    : Geopotential::load(assets_dir + "/geopotential/egm96_deg12.txt", c.geopotential_degree));
@@ -264,7 +287,7 @@ std::vector<std::shared_ptr<const TorqueModel>> make_torques(const AttitudeConfi
 }
 
 void check_dense_budget(const AttitudeConfig& cfg, double omega_radps, double span_s) {
-  if (cfg.model != "perturbed") return;
+  if (cfg.model != AttitudeModel::perturbed) return;
   const double steps = estimate_dense_steps(cfg.integrator, omega_radps, span_s);
   if (steps <= static_cast<double>(kMaxDenseSteps)) return;
   char buf[512];
@@ -273,24 +296,20 @@ void check_dense_budget(const AttitudeConfig& cfg, double omega_radps, double sp
                 "(~%.3g GB), over the dense-history budget of %zu steps (docs/limits.md); shorten the time span, loosen "
                 "the integrator tolerances, or use `glint attitude`, which streams",
                 span_s, omega_radps, steps, steps * 352e-9, kMaxDenseSteps);
-  throw InputError(ErrorCode::budget_exceeded, cfg.pointer.empty() ? "/attitude" : cfg.pointer, buf);
+  throw InputError(ErrorCode::budget_exceeded, cfg.pointer.empty() ? "attitude" : cfg.pointer, buf);
 }
 
 std::shared_ptr<AttitudeSource> make_attitude_source(const AttitudeConfig& cfg, const RigidBody& body,
                                                      std::shared_ptr<const OrbitEnvironment> env, const Epoch& start,
                                                      double span_s, const std::vector<SrpFacet>& facets,
                                                      const std::string& assets_dir, const std::function<void(double)>& progress) {
-  if (cfg.model == "tabulated") return TabulatedSource::load_csv(cfg.file);
-  if (cfg.model == "pointing") {
-    const auto law = cfg.law == "inertial" ? PointingSource::Law::inertial
-                     : cfg.law == "nadir"  ? PointingSource::Law::nadir
-                                           : PointingSource::Law::sun;
-    return std::make_shared<PointingSource>(law, env, cfg.q_inertial, cfg.boresight_body, cfg.secondary_body);
-  }
+  if (cfg.model == AttitudeModel::tabulated) return TabulatedSource::load_csv(cfg.file);
+  if (cfg.model == AttitudeModel::pointing)
+    return std::make_shared<PointingSource>(cfg.law, env, cfg.q_inertial, cfg.boresight_body, cfg.secondary_body, cfg.pointer);
   InitialAttitude init = cfg.initial;
   if (init.elements) init = resolve_elements(*init.elements, body, env.get(), start);
   const std::string where = cfg.pointer + (cfg.initial.elements ? "/elements" : "/omega0_radps");
-  if (cfg.model == "torque_free")
+  if (cfg.model == AttitudeModel::torque_free)
     return std::make_shared<TorqueFreeSource>(TorqueFreeSolution(body, init.q0_BN, init.omega0_B_radps, where), start);
   check_dense_budget(cfg, init.omega0_B_radps.norm(), span_s);
   AttitudePropagator prop(body, make_torques(cfg, body, start, span_s, facets, assets_dir), cfg.dissipation, cfg.integrator, env, start);

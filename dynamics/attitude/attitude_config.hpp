@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dynamics/attitude/attitude_source.hpp"
@@ -33,8 +34,20 @@ struct InitialAttitude {
   std::optional<TumblingElementsInput> elements;  ///< when given, q0/ω0 are derived from it
 };
 
+/// The attitude models (scenario "attitude.model"), parsed once into this enum.
+enum class AttitudeModel { torque_free, perturbed, tabulated, pointing };
+/// "torque_free", "perturbed", "tabulated", "pointing": the names in enumerator order.
+const std::vector<std::string>& attitude_model_names();
+std::string_view to_string(AttitudeModel model);
+
+/// The gravity-gradient torque model; none when the section is absent.
+enum class GravityGradientModel { none, point_mass, geopotential };
+/// "point_mass", "geopotential": the names a scenario may give (none is the absence).
+const std::vector<std::string>& gravity_gradient_model_names();
+std::string_view to_string(GravityGradientModel model);  ///< "none" for none
+
 struct TorquesConfig {
-  std::string gravity_gradient;  ///< "", "point_mass" or "geopotential"
+  GravityGradientModel gravity_gradient = GravityGradientModel::none;
   int geopotential_degree = 12;
   bool srp = false;
   double solar_constant_wpm2 = 1361.0;
@@ -46,16 +59,16 @@ struct TorquesConfig {
 };
 
 struct AttitudeConfig {
-  std::string model;  ///< torque_free | perturbed | tabulated | pointing
+  AttitudeModel model = AttitudeModel::torque_free;
   InitialAttitude initial;
   TorquesConfig torques;
   DissipationConfig dissipation;
   IntegratorConfig integrator;
   std::string file;                                   ///< tabulated
-  std::string law;                                    ///< pointing: inertial | nadir | sun
+  PointingSource::Law law = PointingSource::Law::inertial;  ///< pointing
   Eigen::Quaterniond q_inertial{1, 0, 0, 0};          ///< pointing inertial
   Eigen::Vector3d boresight_body = Eigen::Vector3d::UnitZ(), secondary_body = Eigen::Vector3d::UnitX();
-  std::string pointer;
+  std::string pointer;  ///< JSON pointer of the attitude section (the caller's), for errors
 };
 
 AttitudeConfig parse_attitude_config(const nlohmann::json& attitude, const std::string& pointer);

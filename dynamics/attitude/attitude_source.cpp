@@ -107,6 +107,13 @@ AttitudeState TabulatedSource::at(const Epoch& t) const {
   return s;
 }
 
+const std::vector<std::string>& pointing_law_names() {
+  static const std::vector<std::string> names{"inertial", "nadir", "sun"};
+  return names;
+}
+
+std::string_view to_string(PointingSource::Law law) { return pointing_law_names()[static_cast<std::size_t>(law)]; }
+
 Eigen::Matrix3d align_axes(const Eigen::Vector3d& p_B, const Eigen::Vector3d& s_B, const Eigen::Vector3d& target_N,
                            const Eigen::Vector3d& constraint_N) {
   auto triad = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -120,12 +127,13 @@ Eigen::Matrix3d align_axes(const Eigen::Vector3d& p_B, const Eigen::Vector3d& s_
 }
 
 PointingSource::PointingSource(Law law, std::shared_ptr<const OrbitEnvironment> env, const Eigen::Quaterniond& q_inertial,
-                               const Eigen::Vector3d& boresight_B, const Eigen::Vector3d& secondary_B)
+                               const Eigen::Vector3d& boresight_B, const Eigen::Vector3d& secondary_B,
+                               const std::string& where)
     : law_(law), env_(std::move(env)), q_inertial_(q_inertial.normalized()) {
   if (law_ != Law::inertial) {
-    if (!env_) throw InputError(ErrorCode::invalid_value, "/attitude/law", "nadir and sun pointing need an orbit");
+    if (!env_) throw InputError(ErrorCode::invalid_value, where + "/law", "nadir and sun pointing need an orbit");
     if (boresight_B.norm() == 0 || boresight_B.normalized().cross(secondary_B.normalized()).norm() < 1e-6)
-      throw InputError(ErrorCode::invalid_value, "/attitude/secondary_body", "boresight and secondary body axes must be non-zero and not parallel");
+      throw InputError(ErrorCode::invalid_value, where + "/secondary_body", "boresight and secondary body axes must be non-zero and not parallel");
   }
   body_triad_.col(0) = boresight_B;
   body_triad_.col(1) = secondary_B;

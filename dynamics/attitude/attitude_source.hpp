@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dynamics/attitude/quaternion.hpp"
@@ -79,8 +80,9 @@ class TabulatedSource : public AttitudeSource {
 class PointingSource : public AttitudeSource {
  public:
   enum class Law { inertial, nadir, sun };
+  /// `where`: the location of the pointing settings (a JSON pointer), for errors.
   PointingSource(Law law, std::shared_ptr<const OrbitEnvironment> env, const Eigen::Quaterniond& q_inertial,
-                 const Eigen::Vector3d& boresight_B, const Eigen::Vector3d& secondary_B);
+                 const Eigen::Vector3d& boresight_B, const Eigen::Vector3d& secondary_B, const std::string& where = "pointing");
   AttitudeState at(const Epoch& t) const override;
   Eigen::Quaterniond attitude(const Epoch& t) const;
 
@@ -90,6 +92,10 @@ class PointingSource : public AttitudeSource {
   Eigen::Quaterniond q_inertial_;
   Eigen::Matrix3d body_triad_;  // columns e1 (boresight), e2, e3 in B
 };
+
+/// "inertial", "nadir", "sun": the names of PointingSource::Law in enumerator order.
+const std::vector<std::string>& pointing_law_names();
+std::string_view to_string(PointingSource::Law law);
 
 /// Rotation R_BN taking the triad built from (target, constraint) in N onto (p, s) in B.
 Eigen::Matrix3d align_axes(const Eigen::Vector3d& p_B, const Eigen::Vector3d& s_B, const Eigen::Vector3d& target_N,

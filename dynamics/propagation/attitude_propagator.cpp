@@ -29,6 +29,13 @@ const Quintic& quintic() {
 }
 }  // namespace
 
+const std::vector<std::string>& integrator_method_names() {
+  static const std::vector<std::string> names{"dopri5", "rkf78"};
+  return names;
+}
+
+std::string_view to_string(IntegratorMethod method) { return integrator_method_names()[static_cast<std::size_t>(method)]; }
+
 double estimate_dense_steps(const IntegratorConfig& integrator, double omega_radps, double span_s) {
   const double tol = std::max(1e-16, std::min(integrator.rel_tol, std::max(integrator.abs_tol, integrator.rel_tol)));
   const double per_rad = 15.0 * std::pow(1e-10 / tol, 0.2);
@@ -71,20 +78,19 @@ AttitudePropagator::AttitudePropagator(const RigidBody& body, std::vector<std::s
                                        std::shared_ptr<const OrbitEnvironment> env, const Epoch& start)
     : body_(body), torques_(std::move(torques)), diss_(std::move(dissipation)), cfg_(std::move(integrator)),
       env_(std::move(env)), start_(start) {
-  if (cfg_.method != "dopri5" && cfg_.method != "rkf78")
-    throw InputError(ErrorCode::invalid_value, "/attitude/integrator/method", "expected \"dopri5\" or \"rkf78\", found \"" + cfg_.method + "\"");
   if (!(cfg_.abs_tol > 0) || !(cfg_.rel_tol > 0))
-    throw InputError(ErrorCode::invalid_value, "/attitude/integrator", "tolerances must be positive");
-  if (!torques_.empty() && !env_) throw InputError(ErrorCode::invalid_value, "/attitude/torques", "torques need an orbit environment");
+    throw InputError(ErrorCode::invalid_value, cfg_.pointer, "tolerances must be positive");
+  // Every caller builds the environment with the torques (the scenario always has an orbit).
+  GLINT_CHECK(torques_.empty() || env_, "torques need an orbit environment");
   if (diss_.slug) {
     if (!(diss_.slug->inertia_kgm2 > 0) || !(diss_.slug->damping_kgm2ps >= 0))
-      throw InputError(ErrorCode::invalid_value, "/attitude/dissipation/slug", "slug needs inertia_kgm2 > 0 and damping_kgm2ps >= 0");
+      throw InputError(ErrorCode::invalid_value, diss_.slug->pointer, "slug needs inertia_kgm2 > 0 and damping_kgm2ps >= 0");
     slug_at_ = dim_;
     dim_ += 3;
   }
   if (diss_.kane) {
     if (!(diss_.kane->inertia_kgm2 > 0) || !(diss_.kane->damping_kgm2ps >= 0))
-      throw InputError(ErrorCode::invalid_value, "/attitude/dissipation/kane_damper", "damper needs inertia_kgm2 > 0 and damping_kgm2ps >= 0");
+      throw InputError(ErrorCode::invalid_value, diss_.kane->pointer, "damper needs inertia_kgm2 > 0 and damping_kgm2ps >= 0");
     kane_at_ = dim_;
     dim_ += 3;
   }
@@ -186,7 +192,7 @@ void AttitudePropagator::run(const PropagatorState& x0_in, double t_end, const s
   emit_until(0.0, [&](double, Vec& out) { out = x; });
   if (t_end == 0.0) { stats_.rhs_calls = calls_; return; }
 
-  if (cfg_.method == "dopri5") {
+  if (cfg_.method == IntegratorMethod::dopri5) {
     using Stepper = ode::controlled_runge_kutta<ode::runge_kutta_dopri5<Vec>>;
     Stepper stepper(Stepper::error_checker_type(cfg_.abs_tol, cfg_.rel_tol));
     Vec dxdt(dim_), xn(dim_), dxdtn(dim_), mid(dim_);
@@ -230,7 +236,7 @@ void AttitudePropagator::run(const PropagatorState& x0_in, double t_end, const s
       if (progress) progress(t);
     }
   } else {
-    if (dense) throw InputError(ErrorCode::invalid_value, "/attitude/integrator/method", "dense output needs \"dopri5\"");
+    if (dense) throw InputError(ErrorCode::invalid_value, cfg_.pointer + "/method", "dense output needs \"dopri5\"");
     using Stepper = ode::controlled_runge_kutta<ode::runge_kutta_fehlberg78<Vec>>;
     Stepper stepper(Stepper::error_checker_type(cfg_.abs_tol, cfg_.rel_tol));
     while (t < t_end) {

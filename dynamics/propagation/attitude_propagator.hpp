@@ -12,7 +12,7 @@
 //   ω̇_d = −(k_d/J_d)(ω_d − ω) − ω × ω_d           (Sagnières 26; spherical damper, derivative in B)
 //
 // | integrator parameter | default | meaning                                           |
-// | method               | dopri5  | "dopri5" (dense output) or "rkf78"                 |
+// | method               | dopri5  | dopri5 (dense output) or rkf78                     |
 // | abs_tol, rel_tol     | 1e-10   | Odeint error-checker tolerances                    |
 // | initial_step_s       | 1       | first trial step [s]                               |
 // | max_step_s           | 0       | step cap [s]; 0 = none (cap to resolve eclipses)   |
@@ -22,6 +22,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dynamics/attitude/quaternion.hpp"
@@ -31,25 +32,36 @@
 
 namespace glint {
 
+// Each settings struct carries the location its values came from (a JSON pointer set by the
+// scenario layer's parser; a plain name by default), so errors name the field without this layer
+// knowing the scenario's layout.
 struct SlugDamper {
   double inertia_kgm2 = 0;     ///< J
   double damping_kgm2ps = 0;   ///< μ
   Eigen::Vector3d sigma0_B_radps = Eigen::Vector3d::Zero();  ///< initial slug rate relative to B
+  std::string pointer = "slug";  ///< where the settings came from, for errors
 };
 struct KaneDamper {
   double inertia_kgm2 = 0;    ///< J_d (spherical damper)
   double damping_kgm2ps = 0;  ///< k_d
   std::optional<Eigen::Vector3d> omega0_B_radps;  ///< initial inertial damper rate in B; default ω0
+  std::string pointer = "kane_damper";  ///< where the settings came from, for errors
 };
 struct DissipationConfig {
   std::optional<SlugDamper> slug;
   std::optional<KaneDamper> kane;
 };
+enum class IntegratorMethod { dopri5, rkf78 };
+/// "dopri5", "rkf78": the names of IntegratorMethod in enumerator order (scenario and echo).
+const std::vector<std::string>& integrator_method_names();
+std::string_view to_string(IntegratorMethod method);
+
 struct IntegratorConfig {
-  std::string method = "dopri5";
+  IntegratorMethod method = IntegratorMethod::dopri5;
   double abs_tol = 1e-10, rel_tol = 1e-10;
   double initial_step_s = 1.0;
   double max_step_s = 0.0;
+  std::string pointer = "integrator";  ///< where the settings came from, for errors
 };
 struct PropagationStats {
   long accepted_steps = 0, rejected_steps = 0, rhs_calls = 0;

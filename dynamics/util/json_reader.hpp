@@ -4,6 +4,7 @@
 // Errors are InputError naming the JSON pointer, the expected form and the value found.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <set>
@@ -42,6 +43,18 @@ class JsonReader {
   std::optional<std::string> opt_string(const std::string& key);
   std::string get_enum(const std::string& key, const std::vector<std::string>& allowed);
   std::optional<std::string> opt_enum(const std::string& key, const std::vector<std::string>& allowed);
+  /// get_enum / opt_enum as the enum E whose enumerators are listed in `names` order.
+  template <typename E>
+  E get_enum_as(const std::string& key, const std::vector<std::string>& names) {
+    const std::string s = get_enum(key, names);
+    return static_cast<E>(std::find(names.begin(), names.end(), s) - names.begin());
+  }
+  template <typename E>
+  std::optional<E> opt_enum_as(const std::string& key, const std::vector<std::string>& names) {
+    const std::optional<std::string> s = opt_enum(key, names);
+    if (!s) return std::nullopt;
+    return static_cast<E>(std::find(names.begin(), names.end(), *s) - names.begin());
+  }
   double get_number(const std::string& key, Range range = {});
   std::optional<double> opt_number(const std::string& key, Range range = {});
   double get_number_or(const std::string& key, double fallback, Range range = {});

@@ -176,8 +176,7 @@ void read_joint(Model& model, JsonReader j) {
   double def = j.get_number("default_deg", Range::closed(lim[0], lim[1]));
   joint.default_rad = def * kDeg;
   joint.sun_side_normal_child = j.has("sun_side_normal") ? unit3(j, "sun_side_normal") : Eigen::Vector3d::UnitZ();
-  const std::string law = j.get_enum("law", {"fixed", "sun_tracking", "table"});
-  joint.law = law == "fixed" ? ArticulationLaw::fixed : law == "sun_tracking" ? ArticulationLaw::sun_tracking : ArticulationLaw::table;
+  joint.law = j.get_enum_as<ArticulationLaw>("law", articulation_law_names());
   if (joint.law == ArticulationLaw::table) {
     JsonReader t = j.object("table");
     joint.table_time_s = t.get_numbers("time_s", t.raw("time_s").size());

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dynamics/core/constants.hpp"
@@ -31,6 +32,10 @@ enum class ArticulationLaw {
   sun_tracking,  ///< turn sun_side_normal_child toward the Sun about the hinge axis
   table,         ///< linear interpolation in (table_time_s, table_rad)
 };
+/// "fixed", "sun_tracking", "table": the names of ArticulationLaw in enumerator order (model
+/// files, scenarios, `glint models`).
+const std::vector<std::string>& articulation_law_names();
+std::string_view to_string(ArticulationLaw law);
 
 struct Joint {
   std::string name;

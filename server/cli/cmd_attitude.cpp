@@ -62,7 +62,7 @@ void run_attitude(const AttitudeCommandOptions& opt, const GlobalOptions& global
     if (now > ticked) bar.tick(now - ticked), ticked = now;
   };
   std::vector<AttitudeState> states;
-  if (cfg.model == "perturbed") {
+  if (cfg.model == AttitudeModel::perturbed) {
     // Stream the propagation onto the output epochs (no dense storage: long spans stay small;
     // RKF78 works too).
     InitialAttitude init = cfg.initial;

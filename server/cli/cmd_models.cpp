@@ -35,9 +35,6 @@ struct ModelsOptions {
 
 std::string models_dir(const GlobalOptions& g) { return assets_dir(g) + "/models"; }
 
-const char* law_name(ArticulationLaw l) {
-  return l == ArticulationLaw::fixed ? "fixed" : l == ArticulationLaw::sun_tracking ? "sun_tracking" : "table";
-}
 
 
 void run_list(const GlobalOptions& g, const ModelsOptions& o) {
@@ -92,7 +89,7 @@ void run_show(const GlobalOptions& g, const ModelsOptions& o) {
     std::printf("  %-16s child %-12s axis [%g, %g, %g] through [%g, %g, %g] m  limits [%g, %g] deg  law %s  angle %g deg (default %g)\n",
                 j.name.c_str(), m.parts[j.child_part].name.c_str(), j.axis_parent.x(), j.axis_parent.y(), j.axis_parent.z(),
                 j.origin_parent_m.x(), j.origin_parent_m.y(), j.origin_parent_m.z(), j.min_rad / kDeg, j.max_rad / kDeg,
-                law_name(j.law), q[i] / kDeg, j.default_rad / kDeg);
+                std::string(to_string(j.law)).c_str(), q[i] / kDeg, j.default_rad / kDeg);
   }
   std::printf("\nmaterials (solar-torque rho, s):\n");
   for (size_t i = 0; i < m.materials.size(); ++i)

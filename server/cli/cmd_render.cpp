@@ -216,7 +216,7 @@ void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
     OverlayText t;
     t.lines = {sc.object.model + "  " + format_iso8601_utc(sc.time.start),
                "phase " + fixed(f.phase_angle_deg, 2) + " deg, range " + fixed(f.range_m / 1e3, 1) + " km",
-               "attitude " + sc.attitude.model};
+               "attitude " + std::string(to_string(sc.attitude.model))};
     t.angles = f.angles;
     t.omega_body_radps = f.omega_body_radps;
     draw_debug_view(o, sim.model(), sim.assets()->materials, sc.render, f.pose, {f.sun_dir_body, f.obs_dir_body, std::nullopt},

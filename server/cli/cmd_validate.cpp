@@ -29,7 +29,7 @@ nlohmann::json summary(const server::Scenario& s, const std::string& path, const
   j["epochs"] = s.time.offsets_s.size();
   j["start_utc"] = format_iso8601_utc(s.time.start);
   j["end_utc"] = format_iso8601_utc(s.time.start + s.time.offsets_s.back());
-  j["attitude"] = s.attitude.model;
+  j["attitude"] = std::string(to_string(s.attitude.model));
   j["bands"] = s.render.bands;
   j["work"] = {{"epochs", w.epochs},       {"exposure_samples", w.exposure_samples}, {"pixels", w.pixels},
                {"samples_per_pixel", w.samples_per_pixel}, {"path_samples", w.path_samples}};
@@ -87,7 +87,7 @@ Command add_validate_command(CLI::App& app, const GlobalOptions& global) {
         report.push_back(summary(s, f, work));
         if (args->format == "text")
           std::cout << "ok: " << f << ": " << s.time.offsets_s.size() << " epochs from " << format_iso8601_utc(s.time.start)
-                    << ", model " << s.object.model << ", attitude " << s.attitude.model << "; work " << server::describe(work)
+                    << ", model " << s.object.model << ", attitude " << to_string(s.attitude.model) << "; work " << server::describe(work)
                     << "\n";
       } catch (const InputError& e) {
         ++bad;

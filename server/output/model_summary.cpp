@@ -13,10 +13,6 @@ using nlohmann::json;
 using namespace glint::render;
 constexpr double kDeg = M_PI / 180.0;
 
-const char* law_name(ArticulationLaw l) {
-  return l == ArticulationLaw::fixed ? "fixed" : l == ArticulationLaw::sun_tracking ? "sun_tracking" : "table";
-}
-
 json vec_json(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 json mat_json(const Eigen::Matrix3d& m) {
   json a = json::array();
@@ -55,7 +51,7 @@ json model_summary_json(const Model& m, const JointAngles& q) {
                            {"limits_deg", {jt.min_rad / kDeg, jt.max_rad / kDeg}},
                            {"default_deg", jt.default_rad / kDeg},
                            {"angle_deg", q[i] / kDeg},
-                           {"law", law_name(jt.law)},
+                           {"law", std::string(to_string(jt.law))},
                            {"sun_side_normal_child", vec_json(jt.sun_side_normal_child)}});
   }
   for (size_t i = 0; i < m.materials.size(); ++i)

@@ -15,7 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/attitude/attitude_config.hpp"
 #include "dynamics/time/epoch.hpp"
+#include "renderer/model/model.hpp"
 #include "renderer/integrator/render_settings.hpp"
 #include "dynamics/util/json_parse.hpp"
 
@@ -24,7 +26,7 @@ namespace glint::server {
 inline constexpr const char* kScenarioSchema = "glint.scenario/1";
 
 struct ArticulationSpec {
-  enum class Law { fixed, sun_tracking, table };
+  using Law = render::ArticulationLaw;  // parsed once, with the model files' names
   Law law = Law::fixed;
   double angle_rad = 0.0;                    ///< [rad] for fixed
   std::vector<double> table_t_s;             ///< [s] since start, increasing, for table
@@ -61,7 +63,7 @@ struct TimeSpec {
 };
 
 struct AttitudeSpec {
-  std::string model;          ///< torque_free | perturbed | tabulated | pointing
+  AttitudeModel model = AttitudeModel::torque_free;  ///< to_string() for output
   nlohmann::json settings;    ///< the whole attitude object, parsed by the attitude layer
 };
 

@@ -127,7 +127,7 @@ void check_articulation_tables(const Scenario& s) {
 
 // A tabulated attitude must cover the emission times of every epoch.
 void check_attitude_table(const Scenario& s, const AttitudeConfig& cfg, std::pair<double, double> tau) {
-  if (cfg.model != "tabulated") return;
+  if (cfg.model != AttitudeModel::tabulated) return;
   std::shared_ptr<TabulatedSource> table;
   try {
     table = TabulatedSource::load_csv(cfg.file);
@@ -153,7 +153,7 @@ void check_curve_span(const Scenario& s, const CurveReferences& r) {
 
 // The dense-history budget, before any integration (the pipeline checks it again when it builds the source).
 void check_attitude_budget(const Scenario& s, const render::Model& model, std::shared_ptr<const OrbitPropagator> orbit) {
-  if (s.attitude.model != "perturbed") return;
+  if (s.attitude.model != AttitudeModel::perturbed) return;
   AttitudeSetup setup = make_attitude_setup(s, model, render::default_angles(model), orbit);
   InitialAttitude init = setup.config.initial;
   if (init.elements) init = resolve_elements(*init.elements, setup.body, setup.environment.get(), s.time.start);

@@ -19,14 +19,10 @@ constexpr double kDeg = kPi / 180.0;
 
 ArticulationSpec parse_articulation(JsonReader r) {
   ArticulationSpec a;
-  std::string law = r.get_enum("law", {"fixed", "sun_tracking", "table"});
-  if (law == "fixed") {
-    a.law = ArticulationSpec::Law::fixed;
+  a.law = r.get_enum_as<ArticulationSpec::Law>("law", render::articulation_law_names());
+  if (a.law == ArticulationSpec::Law::fixed) {
     a.angle_rad = r.get_number("angle_deg", Range::closed(-360.0, 360.0)) * kDeg;
-  } else if (law == "sun_tracking") {
-    a.law = ArticulationSpec::Law::sun_tracking;
-  } else {
-    a.law = ArticulationSpec::Law::table;
+  } else if (a.law == ArticulationSpec::Law::table) {
     a.table_t_s = r.get_numbers("t_s", 0);  // the light curve's t_s; may start before 0 to cover an exposure
     std::vector<double> deg = r.get_numbers("angle_deg", 0, Range::closed(-360.0, 360.0));
     if (a.table_t_s.size() < 2) r.fail("t_s", ErrorCode::out_of_range, "a table needs at least 2 entries");
@@ -190,7 +186,7 @@ TimeSpec parse_time(JsonReader r) {
 
 AttitudeSpec parse_attitude(JsonReader r, const nlohmann::json& raw) {
   AttitudeSpec a;
-  a.model = r.get_enum("model", {"torque_free", "perturbed", "tabulated", "pointing"});
+  a.model = r.get_enum_as<AttitudeModel>("model", attitude_model_names());
   a.settings = raw;  // the attitude layer reads (and strictly checks) the rest
   return a;
 }

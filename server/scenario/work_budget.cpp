@@ -14,7 +14,7 @@ namespace {
 int exposure_samples_bound(const Scenario& s) {
   if (s.time.exposure_s <= 0.0) return 1;
   if (s.time.exposure_samples > 0) return s.time.exposure_samples;
-  if (s.attitude.model == "pointing") return 4;  // orbital rates (~1e-3 rad/s): the minimum
+  if (s.attitude.model == AttitudeModel::pointing) return 4;  // orbital rates (~1e-3 rad/s): the minimum
   const auto& a = s.attitude.settings;
   if (a.is_object() && a.contains("omega0_radps") && a["omega0_radps"].is_array() && a["omega0_radps"].size() == 3) {
     double w2 = 0.0;

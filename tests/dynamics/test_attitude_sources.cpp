@@ -71,16 +71,16 @@ TEST_CASE("pointing laws: nadir and Sun boresight, orbit-rate body rate", "[atti
 TEST_CASE("attitude config: accepted forms and errors that name the pointer", "[attitude]") {
   using nlohmann::json;
   const AttitudeConfig a = parse_attitude_config(json::parse(R"({"model":"torque_free","q0":[1,0,0,0],"omega0_radps":[0,0,0.1]})"), "/attitude");
-  CHECK(a.model == "torque_free");
+  CHECK(a.model == AttitudeModel::torque_free);
   CHECK(a.initial.omega0_B_radps.z() == 0.1);
   const AttitudeConfig b = parse_attitude_config(json::parse(R"({"model":"perturbed","elements":{"mode":"SAM+","id_over_is":0.98,
       "p_e_s":600,"pole":{"ra_deg":10,"dec_deg":20}},"torques":{"gravity_gradient":{"model":"geopotential","degree":12},
       "eddy_current":{"magnetic_tensor":[[1,0,0],[0,1,0],[0,0,1]]}},"dissipation":{"slug":{"inertia_kgm2":18,"damping_kgm2ps":0.18}},
       "integrator":{"method":"rkf78","rel_tol":1e-9}})"), "/attitude");
   CHECK(b.initial.elements->id_over_is == 0.98);
-  CHECK(b.torques.gravity_gradient == "geopotential");
+  CHECK(b.torques.gravity_gradient == GravityGradientModel::geopotential);
   CHECK(b.dissipation.slug->inertia_kgm2 == 18);
-  CHECK(b.integrator.method == "rkf78");
+  CHECK(b.integrator.method == IntegratorMethod::rkf78);
   CHECK_THROWS_WITH(parse_attitude_config(json::parse(R"({"model":"torque_free","q0":[1,0,0,0],"omega0_radps":[0,0,1],"foo":1})"), "/attitude"),
                     Catch::Contains("/attitude/foo"));
   CHECK_THROWS_WITH(parse_attitude_config(json::parse(R"({"model":"torque_free","q0":[2,0,0,0],"omega0_radps":[0,0,1]})"), "/attitude"),

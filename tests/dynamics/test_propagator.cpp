@@ -41,7 +41,7 @@ TEST_CASE("propagator torque-free runs match the analytic solution (dopri5 and r
       const RigidBody body = RigidBody::from_inertia(b.I);
       const TorqueFreeSolution sol(body, b.q0, b.w0);
       IntegratorConfig cfg;
-      cfg.method = method;
+      cfg.method = method == "dopri5" ? IntegratorMethod::dopri5 : IntegratorMethod::rkf78;
       cfg.abs_tol = cfg.rel_tol = method == "dopri5" ? 1e-14 : 1e-14;
       AttitudePropagator prop(body, {}, {}, cfg, nullptr, Epoch());
       const double t_end = 100 * sol.periods().p_psi_s;
