@@ -10,6 +10,8 @@ CXX=$(command -v clang++-14 || command -v clang++ || true)
 [ -n "$CXX" ] || { echo "run_fuzz: clang++ not found (scripts/install-deps.sh installs it)"; exit 1; }
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER="$CXX" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build "$build" -j "$(nproc)" >/dev/null
+# Third-party leaks only, each explained in the file.
+export LSAN_OPTIONS="suppressions=$here/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
 for bin in "$build"/fuzz_*; do
   [ -x "$bin" ] || continue
