@@ -8,7 +8,7 @@ namespace glint::server {
 
 const std::vector<std::string>& flag_names() {
   static const std::vector<std::string> names = {"umbra",      "penumbra", "below_horizon", "below_min_elevation",
-                                                 "daylight", "no_signal", "noise_target_missed"};
+                                                 "daylight", "no_signal", "noise_target_missed", "decayed"};
   return names;
 }
 

@@ -24,9 +24,13 @@ inline constexpr std::uint32_t kFlagNoSignal = 1u << 5;
 /// "noise_target_missed": an adaptive render ended with σ above its target in some band
 /// (magnitudes kept, their σ is the honest, larger one).
 inline constexpr std::uint32_t kFlagNoiseTargetMissed = 1u << 6;
-inline constexpr std::uint32_t kAllFlags = (1u << 7) - 1;
-/// Flags that make the whole epoch unobservable (from the geometry): every magnitude is empty.
-inline constexpr std::uint32_t kUnobservableFlags = kFlagUmbra | kFlagBelowHorizon | kFlagBelowMinElevation | kFlagDaylight;
+/// "decayed": the orbit cannot be propagated to this epoch (SGP4 reports decay); this and every
+/// later epoch are kept as rows with no geometry and no magnitude (rows are never dropped).
+inline constexpr std::uint32_t kFlagDecayed = 1u << 7;
+inline constexpr std::uint32_t kAllFlags = (1u << 8) - 1;
+/// Flags that make the whole epoch unobservable: every magnitude is empty.
+inline constexpr std::uint32_t kUnobservableFlags =
+    kFlagUmbra | kFlagBelowHorizon | kFlagBelowMinElevation | kFlagDaylight | kFlagDecayed;
 
 /// The flag names in bit order ("umbra", "penumbra", ...).
 const std::vector<std::string>& flag_names();

@@ -55,7 +55,7 @@ RunReport run_curve(const Simulation& sim, RowSink& sink, const RunOptions& opti
     thread_local tbb::task_arena single(1);
     LightCurveRow row;
     single.execute([&] {
-      if (every > 0 && i % static_cast<std::uint64_t>(every) == 0) write_frames(sim, i, options.out_dir, scenario.outputs.frame_format);
+      if (every > 0 && i % static_cast<std::uint64_t>(every) == 0 && i < sim.computable_epochs()) write_frames(sim, i, options.out_dir, scenario.outputs.frame_format);
       row = sim.compute_row(i);
     });
     return row;

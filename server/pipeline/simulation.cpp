@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "dynamics/core/constants.hpp"
 #include "dynamics/attitude/attitude_config.hpp"
@@ -90,8 +91,11 @@ void Simulation::build_curve(CurveReferences curve) {
   // Attitude over the whole span. The initial state is at start_utc; analytic sources evaluate
   // anywhere, numerical ones integrate [start, start + span] (the emission time of the first
   // epoch is τ earlier: PerturbedSource accepts that small margin, see docs/decisions.md).
+  // A decaying orbit: the attitude runs up to the last epoch the orbit reaches.
+  computable_epochs_ = curve.decay_index.value_or(epoch_count());
+  if (computable_epochs_ == 0) throw InternalError("Simulation: the reference checks let through an orbit that decays before the first epoch");
   AttitudeSetup setup = make_attitude_setup(scenario_, model, assets_->base_angles, curve.orbit);
-  const double span_s = scenario_.time.offsets_s.back() + 0.5 * scenario_.time.exposure_s + 1.0;
+  const double span_s = scenario_.time.offsets_s[computable_epochs_ - 1] + 0.5 * scenario_.time.exposure_s + 1.0;
   body_ = std::make_unique<RigidBody>(setup.body);
   attitude_ = make_attitude_source(setup.config, *body_, setup.environment, scenario_.time.start, span_s, setup.facets,
                                    options_.assets_dir);
@@ -104,6 +108,22 @@ void Simulation::build_curve(CurveReferences curve) {
 }
 
 Simulation::~Simulation() = default;
+
+LightCurveRow Simulation::decayed_row(std::size_t index, const Epoch& t_obs, double t_s) const {
+  const double none = std::numeric_limits<double>::quiet_NaN();  // written as empty cells
+  LightCurveRow row;
+  row.index = index;
+  row.epoch = t_obs;
+  row.t_s = t_s;
+  row.flags = kFlagDecayed;
+  row.phase_angle_deg = row.range_m = row.az_deg = row.el_deg = row.sunlit_fraction = none;
+  row.sun_dir_body = row.obs_dir_body = {none, none, none};
+  row.q_BN = {none, none, none, none};
+  row.omega_body_rad_s = {none, none, none};
+  row.extra.assign(layout_.extra_columns.size(), none);
+  row.bands.resize(assets_->bands.size());
+  return row;
+}
 
 render::JointAngles Simulation::joint_angles_at(double t_s, const Eigen::Vector3d& sun_dir_body) const {
   return render::articulate(assets_->model, assets_->base_angles, t_s, sun_dir_body);
@@ -131,6 +151,7 @@ Simulation::View Simulation::view_at(const Epoch& t_obs, double t_s) const {
 LightCurveRow Simulation::compute_row(std::size_t index) const {
   const double t_s = scenario_.time.offsets_s.at(index);
   const Epoch t_obs = scenario_.time.start + t_s;
+  if (index >= computable_epochs_) return decayed_row(index, t_obs, t_s);
   View centre = view_at(t_obs, t_s);
   const EpochGeometry& g = centre.geometry;
 
@@ -214,6 +235,9 @@ LightCurveRow Simulation::compute_row(std::size_t index) const {
 
 Simulation::Frame Simulation::render_frame(std::size_t index, render::FrameImages* images) const {
   const double t_s = scenario_.time.offsets_s.at(index);
+  if (index >= computable_epochs_)
+    throw ComputeError(ErrorCode::sgp4_decayed, "epoch " + std::to_string(index) + " (" + format_iso8601_utc(scenario_.time.start + t_s) +
+                                                    "): the orbit has decayed; there is nothing to render");
   View v = view_at(scenario_.time.start + t_s, t_s);
   Frame f;
   f.result = assets_->engine->render(v.pose, view_geometry(v), render::SampleKey{options_.curve_index, index * kSubsampleStride},

@@ -57,6 +57,9 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   std::size_t epoch_count() const { return scenario_.time.offsets_s.size(); }
+  /// Epochs the orbit reaches; from this index on the rows are flagged `decayed` (== epoch_count()
+  /// when the orbit does not decay inside the span).
+  std::size_t computable_epochs() const { return computable_epochs_; }
   const LightCurveLayout& layout() const { return layout_; }
   const std::vector<render::Band>& bands() const { return assets_->bands; }
   const Scenario& scenario() const { return scenario_; }
@@ -68,10 +71,12 @@ class Simulation {
   /// Sub-samples per exposure in use (1 without exposure).
   int exposure_samples() const { return exposure_samples_; }
 
-  /// Row `index` (thread-safe; a pure function of the scenario and index).
+  /// Row `index` (thread-safe; a pure function of the scenario and index). A decayed epoch
+  /// (index >= computable_epochs()) gives a row with only its time and the `decayed` flag.
   LightCurveRow compute_row(std::size_t index) const;
 
-  /// One rendered view of epoch `index` at its instant (no exposure averaging), with images.
+  /// One rendered view of epoch `index` at its instant (no exposure averaging), with images;
+  /// ComputeError(sgp4_decayed) for a decayed epoch.
   struct Frame {
     render::RenderResult result;
     Eigen::Vector3d sun_dir_body, obs_dir_body;
@@ -89,6 +94,7 @@ class Simulation {
  private:
   struct View;  // geometry + attitude + pose of one instant
   View view_at(const Epoch& t_obs, double t_s) const;
+  LightCurveRow decayed_row(std::size_t index, const Epoch& t_obs, double t_s) const;
   render::ViewGeometry view_geometry(const View& v) const;
   render::JointAngles joint_angles_at(double t_s, const Eigen::Vector3d& sun_dir_body) const;
 
@@ -102,6 +108,7 @@ class Simulation {
   std::shared_ptr<AttitudeSource> attitude_;
   std::unique_ptr<RigidBody> body_;
   int exposure_samples_ = 1;
+  std::size_t computable_epochs_ = 0;
   double setup_s_ = 0.0;
   mutable std::atomic<std::uint64_t> ns_geometry_{0}, ns_attitude_{0}, ns_render_{0}, ns_photometry_{0};
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "dynamics/attitude/attitude_config.hpp"
@@ -78,35 +79,94 @@ Span time_span(const TimeSpec& t) { return {t.offsets_s.front() - 0.5 * t.exposu
 
 std::string iso(const Epoch& t) { return format_iso8601_utc(t); }
 
-// The orbit propagates over the whole span (SGP4 errors, e.g. decay or a TLE far from the
-// span, appear before the first epoch rather than mid-run), and the light times at both ends.
-std::pair<double, double> check_orbit_over_span(const Scenario& s, std::shared_ptr<const OrbitPropagator> orbit,
-                                                const Site& site) {
+// SGP4 failures that come from the elements leaving the physical range as the orbit decays
+// (status 1, 2, 3, 4, 6). They persist once reached, so the epochs from the first failing one on
+// are kept as rows flagged `decayed` (issue #11, item 9); any other failure refuses the scenario.
+bool is_decay(ErrorCode c) {
+  return c == ErrorCode::sgp4_decayed || c == ErrorCode::sgp4_mean_eccentricity || c == ErrorCode::sgp4_mean_motion ||
+         c == ErrorCode::sgp4_perturbed_eccentricity || c == ErrorCode::sgp4_semi_latus_rectum;
+}
+
+struct OrbitOverSpan {
+  double tau_first = 0.0, tau_last = 0.0;  ///< [s] light times at the first and last computable epoch
+  std::optional<std::size_t> decay_index;  ///< first epoch the orbit cannot reach (decay)
+};
+
+// The orbit propagates over the whole span (SGP4 errors, e.g. a TLE far from the span, appear
+// before the first epoch rather than mid-run), and the light times at both ends. A decay inside
+// the span is located exactly (the first epoch whose exposure or light-time margin the orbit
+// cannot reach), by bisection between samples, so the answer is the same for any thread count.
+OrbitOverSpan check_orbit_over_span(const Scenario& s, std::shared_ptr<const OrbitPropagator> orbit, const Site& site) {
   const std::string where = s.orbit.kind == OrbitSpec::Kind::tle ? "/orbit/tle" : "/orbit/state";
   const Span span = time_span(s.time);
+  const std::vector<double>& t_s = s.time.offsets_s;
+  const double half_exposure_s = 0.5 * s.time.exposure_s;
   const double age_days = std::max(std::abs(s.time.start + span.first_s - orbit->epoch()),
                                    std::abs(s.time.start + span.last_s - orbit->epoch())) / 86400.0;
   if (age_days > kTleAgeWarn_days)
     log::warn("scenario: the orbit's epoch ", iso(orbit->epoch()), " is ", std::round(age_days), " days from the span (",
               iso(s.time.start), "); predictions degrade with the element set's age");
-  const std::size_t n = std::min<std::size_t>(kOrbitSamples, s.time.offsets_s.size());
   GeometryCalculator geometry(orbit, site);
-  double tau_first = 0.0, tau_last = 0.0;
+  auto refuse = [&](double t, const ComputeError& e) {
+    throw InputError(ErrorCode::out_of_range, where, "the orbit cannot be propagated to " + iso(s.time.start + t) + " (" + e.what() +
+                                                   "); its epoch is " + iso(orbit->epoch()) +
+                                                   " — use elements closer to the span, or a span before the decay");
+  };
+  // Light time at instant t, after checking the orbit reaches t - 1 s (the emission time) too.
+  auto light_time_at = [&](double t) {
+    orbit->state_gcrs(s.time.start + t - 1.0);
+    return geometry.at(s.time.start + t).light_time_s;
+  };
+  // Epoch i is computable if its whole exposure is.
+  std::optional<ComputeError> failure;
+  auto epoch_ok = [&](std::size_t i) {
+    try {
+      light_time_at(t_s[i] - half_exposure_s);
+      light_time_at(t_s[i] + half_exposure_s);
+      return true;
+    } catch (const ComputeError& e) {
+      if (!is_decay(e.code())) refuse(t_s[i], e);
+      failure = e;
+      return false;
+    }
+  };
+
+  OrbitOverSpan r;
+  const std::size_t n_epochs = t_s.size();
+  const std::size_t n = std::min<std::size_t>(kOrbitSamples, n_epochs);
+  std::size_t last_good = 0;  // epoch index of the last sample that propagated
   for (std::size_t k = 0; k <= n; ++k) {
     // Samples at epochs spread over the span, then its end (incl. the exposure and light time).
-    const double t = k == n ? span.last_s : s.time.offsets_s[k * s.time.offsets_s.size() / std::max<std::size_t>(n, 1)];
+    const std::size_t i = k == n ? n_epochs : k * n_epochs / std::max<std::size_t>(n, 1);
+    const double t = k == n ? span.last_s : t_s[i];
     try {
-      orbit->state_gcrs(s.time.start + t - 1.0);
-      const EpochGeometry g = geometry.at(s.time.start + t);
-      if (k == 0) tau_first = g.light_time_s;
-      tau_last = g.light_time_s;
+      const double tau = light_time_at(t);
+      if (k == 0) r.tau_first = tau;
+      r.tau_last = tau;
+      if (k < n) last_good = i;
     } catch (const ComputeError& e) {
-      throw InputError(ErrorCode::out_of_range, where, "the orbit cannot be propagated to " + iso(s.time.start + t) + " (" + e.what() +
-                                                 "); its epoch is " + iso(orbit->epoch()) +
-                                                 " — use elements closer to the span, or a span before the decay");
+      if (k == 0 || !is_decay(e.code())) refuse(t, e);
+      // Decay between epoch last_good (reached) and epoch i (not, or the span's end): bisect.
+      std::size_t lo = last_good, hi = i;
+      if (!epoch_ok(lo)) {
+        if (lo == 0) refuse(t_s[0], *failure);
+        hi = lo;
+        lo = 0;
+      }
+      while (hi - lo > 1) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        (epoch_ok(mid) ? lo : hi) = mid;
+      }
+      if (hi == n_epochs) break;  // only beyond the last exposure: every epoch is computable
+      r.decay_index = hi;
+      r.tau_last = light_time_at(t_s[lo]);
+      log::warn("scenario: the orbit cannot be propagated to ", iso(s.time.start + t_s[hi]), " (",
+                failure ? failure->what() : e.what(), "): epochs ", hi, " to ", n_epochs - 1, " of ", n_epochs,
+                " are kept as rows flagged decayed");
+      break;
     }
   }
-  return {tau_first, tau_last};
+  return r;
 }
 
 // Joint tables are on the light curve's time axis (t_s of the CSV) and must cover every
@@ -144,11 +204,12 @@ void check_attitude_table(const Scenario& s, const AttitudeConfig& cfg, std::pai
 }
 
 // What the run meets before its first epoch on the curve side (span, tables).
-void check_curve_span(const Scenario& s, const CurveReferences& r) {
-  const auto tau = check_orbit_over_span(s, r.orbit, r.site);
+void check_curve_span(const Scenario& s, CurveReferences& r) {
+  const OrbitOverSpan orbit = check_orbit_over_span(s, r.orbit, r.site);
+  r.decay_index = orbit.decay_index;
   check_articulation_tables(s);
   const AttitudeConfig cfg = parse_attitude_config(s.attitude.settings, "/attitude");  // its own strict reader
-  check_attitude_table(s, cfg, tau);
+  check_attitude_table(s, cfg, {orbit.tau_first, orbit.tau_last});
 }
 
 // The dense-history budget, before any integration (the pipeline checks it again when it builds the source).
@@ -172,7 +233,7 @@ ObjectReferences check_object_references(const Scenario& scenario, const std::st
 }
 
 CurveReferences check_curve_references(const Scenario& scenario, const std::string& assets_dir) {
-  CurveReferences r{check_orbit(scenario.orbit), check_observer(scenario.observer, assets_dir)};
+  CurveReferences r{check_orbit(scenario.orbit), check_observer(scenario.observer, assets_dir), std::nullopt};
   parse_attitude_config(scenario.attitude.settings, "/attitude");  // its own strict reader
   check_curve_span(scenario, r);
   return r;
@@ -184,7 +245,7 @@ ScenarioReferences check_scenario_references(const Scenario& scenario, const std
   Site site = check_observer(scenario.observer, assets_dir);
   ObjectReferences object = check_object_references(scenario, assets_dir);
   parse_attitude_config(scenario.attitude.settings, "/attitude");
-  CurveReferences curve{std::move(orbit), std::move(site)};
+  CurveReferences curve{std::move(orbit), std::move(site), std::nullopt};
   check_curve_span(scenario, curve);
   check_attitude_budget(scenario, object.model, curve.orbit);
   return {std::move(object), std::move(curve)};

@@ -8,6 +8,7 @@
 // attitude tables cover the span; the full check adds the perturbed dense-history budget.
 // `glint validate` runs the full check, so it says ok only for scenarios simulate runs.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ struct ObjectReferences {
 struct CurveReferences {
   std::shared_ptr<const OrbitPropagator> orbit;
   Site site;
+  /// The first epoch the orbit cannot reach because it decays (SGP4); it and every later epoch
+  /// become rows flagged `decayed`. Empty: every epoch is computable.
+  std::optional<std::size_t> decay_index;
 };
 
 struct ScenarioReferences {

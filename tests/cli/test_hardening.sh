@@ -83,6 +83,31 @@ json.dump(d, open('$tmp/short_table.json','w'))
 d['object']['articulation']={'theta_sa': {'law': 'table', 't_s': [0, 600], 'angle_deg': [0, 30]}}
 json.dump(d, open('$tmp/docs_table.json','w'))"
 expect 2 "/object/articulation/theta_sa/t_s" -- "$glint" validate "$tmp/short_table.json"
+# 9. A decaying orbit: the rows before the decay are kept, the rest flagged `decayed`, the same
+# for any thread count. Independent reference: the SGP4 verification output (tcppver.out) has
+# 28872 at 50 min from its epoch and SGP4 error 6 at 55 min, so the first decayed epoch lies in
+# (50, 55] min after 2005-11-29T00:28:58.94Z.
+variant decay 'd["orbit"] = {"tle": ["1 28872U 05037B   05333.02012661  .25992681  00000-0  24476-3 0  1534", "2 28872  96.4736 157.9986 0303955 244.0492 110.6523 16.46015938 10708"]}; d["time"] = {"start_utc": "2005-11-29T00:30:00Z", "duration_s": 3600, "cadence_s": 60}'
+expect 0 "flagged decayed" -- "$glint" validate "$tmp/decay.json"
+expect 0 "flagged decayed" -- "$glint" simulate "$tmp/decay.json" --out "$tmp/decay1" --threads 1
+expect 0 "" -- "$glint" -q simulate "$tmp/decay.json" --out "$tmp/decay2" --threads 2
+n=$((n+1))
+if ! cmp -s "$tmp/decay1/lightcurve.csv" "$tmp/decay2/lightcurve.csv"; then echo "FAIL decay: 1 and 2 threads differ"; fail=$((fail+1)); fi
+n=$((n+1))
+if ! python3 - "$tmp/decay1/lightcurve.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert len(rows) == 61, f"{len(rows)} rows, expected 61 (rows are never dropped)"
+first = next(i for i, r in enumerate(rows) if "decayed" in r["flags"].split(";"))
+t_epoch = 0.02012661 * 86400 - 1800  # the epoch 00:28:58.94 relative to the start 00:30:00, in s
+dt_min = (float(rows[first]["t_s"]) - t_epoch) / 60  # + up to one 60-s cadence after the decay
+assert 50 < dt_min <= 55 + 1, f"first decayed epoch {dt_min:.2f} min after the element set's epoch"
+for r in rows[:first]:
+    assert "decayed" not in r["flags"] and r["range_m"] != "", r["epoch_utc"]
+for r in rows[first:]:
+    assert r["flags"] == "decayed" and r["range_m"] == "" and r["mag_V"] == "", r["epoch_utc"]
+PY
+then echo "FAIL decay: rows"; fail=$((fail+1)); fi
 # 19. The documented articulation table example runs (GEO: the first emission time is before 0).
 expect 0 "" -- "$glint" --quiet simulate "$tmp/docs_table.json" --out "$tmp/o5"
 n=$((n+1)); [ "$(wc -l < "$tmp/o5/lightcurve.csv")" -eq 4 ] || { echo "FAIL docs table: expected 3 rows"; fail=$((fail+1)); }
