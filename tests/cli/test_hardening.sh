@@ -43,6 +43,8 @@ expect 2 "not a regular file" -- "$glint" validate /dev/zero
 variant devzero_table 'd["attitude"] = {"model": "tabulated", "file": "/dev/zero"}'
 expect 2 "not a regular file" -- "$glint" validate "$tmp/devzero_table.json"
 expect 2 "not a regular file" -- "$glint" geometry --tle-file "$src/assets/tle/goes8_2005-04-20.tle" --site MRO --spk /dev/zero
+expect 2 "not a regular file" -- "$glint" analyze /dev/zero
+expect 2 "not a regular file" -- "$glint" plot /dev/zero --out "$tmp/p.png"
 # 16. Seeds: the full unsigned range, no wrap-around.
 expect 2 "--seed" -- "$glint" simulate "$minimal" --seed -1 --out "$tmp/o2"
 n=$((n+1))

@@ -34,7 +34,8 @@ find_package(assimp REQUIRED)
 file(GLOB_RECURSE fuzz_files_srcs ${GLINT_SRC}/dynamics/*.cpp)
 list(FILTER fuzz_files_srcs EXCLUDE REGEX ".*/dynamics/(core|util|time|orbit)/.*")  # in glint_fuzz_core
 file(GLOB model_srcs ${GLINT_SRC}/renderer/model/*.cpp)
-list(APPEND fuzz_files_srcs ${model_srcs} ${GLINT_SRC}/server/output/read_lightcurve.cpp ${GLINT_SRC}/server/output/lightcurve_row.cpp)
+list(APPEND fuzz_files_srcs ${model_srcs} ${GLINT_SRC}/server/output/read_lightcurve.cpp ${GLINT_SRC}/server/output/csv_table.cpp
+     ${GLINT_SRC}/server/output/lightcurve_row.cpp)
 add_library(glint_fuzz_files STATIC ${fuzz_files_srcs})
 target_link_libraries(glint_fuzz_files PUBLIC glint_fuzz_core TBB::tbb assimp::assimp)
 
