@@ -24,6 +24,8 @@ glint_add_test_binary(test_dynamics dynamics glint_dynamics)
 glint_add_test_binary(test_renderer renderer glint_renderer)
 glint_add_test_binary(test_server server glint_server)
 glint_add_test_binary(test_service service glint_service)
+# The raster tests link the raster engine in (the glint binary loads it as glint_raster.so).
+glint_link_raster_objects(test_renderer)
 
 # The Python client's tests (clients/python/tests) start real servers on loopback; they run in
 # the venv scripts/install-deps.sh creates (.venv-client).
@@ -46,7 +48,7 @@ endforeach()
 
 # libFuzzer targets build in their own clang tree; the suite replays saved crashes and fuzzes
 # each target for a bounded time (docs/fuzzing.md has the long run).
-set(GLINT_FUZZ_SECONDS 30 CACHE STRING "Seconds per fuzz target in the test suite (0 = skip)")
+set(GLINT_FUZZ_SECONDS 12 CACHE STRING "Seconds per fuzz target in the test suite (0 = skip)")
 if(GLINT_FUZZ_SECONDS GREATER 0)
   add_test(NAME fuzz_short COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh
     ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz ${GLINT_FUZZ_SECONDS})

@@ -51,6 +51,12 @@ enum class ErrorCode : std::uint8_t {
   unknown_site,           // a site name not in the site list
   unknown_norad,          // no element set with that catalogue number
   invalid_scenario,       // summary of `glint validate`: some scenarios are invalid
+  too_deep,               // JSON nested deeper than the limit (docs/limits.md)
+  not_a_regular_file,     // a device, pipe, socket or folder where a file is expected
+  file_too_large,         // an input file over its size limit (docs/limits.md)
+  path_outside_model,     // a model's mesh, buffer or material file outside the model's folder
+  budget_exceeded,        // work or memory beyond a documented budget (compute, dense history; docs/limits.md)
+  output_busy,            // another run holds the output folder's lock
   // Computation failures (ComputeError, exit 3)
   time_conversion,        // ERFA refused a time-scale conversion
   outside_span,           // an epoch outside a propagated or tabulated attitude span
@@ -78,7 +84,7 @@ struct ErrorCodeInfo {
 };
 
 /// The one table of codes, in enum order (a static_assert checks it).
-inline constexpr std::array<ErrorCodeInfo, 45> kErrorCodes = {{
+inline constexpr std::array<ErrorCodeInfo, 51> kErrorCodes = {{
     {ErrorCode::invalid_json, "invalid_json", ErrorKind::input},
     {ErrorCode::wrong_type, "wrong_type", ErrorKind::input},
     {ErrorCode::missing_field, "missing_field", ErrorKind::input},
@@ -110,6 +116,12 @@ inline constexpr std::array<ErrorCodeInfo, 45> kErrorCodes = {{
     {ErrorCode::unknown_site, "unknown_site", ErrorKind::input},
     {ErrorCode::unknown_norad, "unknown_norad", ErrorKind::input},
     {ErrorCode::invalid_scenario, "invalid_scenario", ErrorKind::input},
+    {ErrorCode::too_deep, "too_deep", ErrorKind::input},
+    {ErrorCode::not_a_regular_file, "not_a_regular_file", ErrorKind::input},
+    {ErrorCode::file_too_large, "file_too_large", ErrorKind::input},
+    {ErrorCode::path_outside_model, "path_outside_model", ErrorKind::input},
+    {ErrorCode::budget_exceeded, "budget_exceeded", ErrorKind::input},
+    {ErrorCode::output_busy, "output_busy", ErrorKind::input},
     {ErrorCode::time_conversion, "time_conversion", ErrorKind::compute},
     {ErrorCode::outside_span, "outside_span", ErrorKind::compute},
     {ErrorCode::spk_coverage, "spk_coverage", ErrorKind::compute},

@@ -5,8 +5,8 @@
 #include <fstream>
 
 #include "dynamics/core/error.hpp"
+#include "dynamics/util/json_parse.hpp"
 #include "dynamics/util/json_reader.hpp"
-#include "dynamics/util/json_text.hpp"
 #include "renderer/material/ashikhmin_shirley.hpp"
 #include "renderer/material/lambert.hpp"
 
@@ -60,7 +60,7 @@ Material Material::ashikhmin_shirley(std::string name, double rd, double rs, dou
 }
 
 Material MaterialLibrary::load_file(const std::string& path) {
-  const nlohmann::json j = read_json_file(path, "cannot open material file");
+  const nlohmann::json j = parse_json_file(path, "material file");
   require_object(j, path + "#");
   JsonReader r(j, path + "#");
   Material m;

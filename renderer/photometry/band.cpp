@@ -8,7 +8,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "dynamics/util/json_reader.hpp"
-#include "dynamics/util/json_text.hpp"
+#include "dynamics/util/json_parse.hpp"
 
 namespace glint::render {
 
@@ -65,7 +65,7 @@ double ExtinctionCurve::at(double lambda) const {
 
 BandTable load_band_table(const std::string& assets_dir) {
   const std::string path = assets_dir + "/bands/bands.json";
-  const nlohmann::json j = read_json_file(path, "cannot open the band table");
+  const nlohmann::json j = parse_json_file(path, "band table");
   try {
     JsonReader root(j, "");
     root.raw("_comment");  // documentation only

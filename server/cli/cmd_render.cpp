@@ -25,12 +25,13 @@
 #include "renderer/integrator/make_render_engine.hpp"
 #include "renderer/model/mass_properties.hpp"
 #if GLINT_HAVE_RASTER
-#include "renderer/raster/raster_engine.hpp"
+#include "renderer/raster/raster_module.hpp"
 #endif
 #include "renderer/material/material.hpp"
 #include "renderer/scene/primitives.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/global_options.hpp"
+#include "server/cli/output_file.hpp"
 #include "server/pipeline/scenario_objects.hpp"
 #include "server/pipeline/simulation.hpp"
 #include "server/cli/render_model.hpp"
@@ -159,7 +160,8 @@ void draw_debug_view(const RenderOptions& o, const Model& model, const MaterialL
     throw InputError(ErrorCode::invalid_value, "--out", "a view is written as PNG: expected FILE.png, got '" + o.out.out + "'");
   RenderSettings rs = s;
   rs.earthshine = false;  // the raster engine draws direct sunlight only
-  const auto engine = make_raster_engine(model, materials, rs);
+  const RasterModule& raster = raster_module();  // loads glint_raster.so
+  const auto engine = raster.make_engine(model, materials, rs);
   const RenderResult r = engine->render(pose, view, 0, nullptr);
   OverlayInfo info;
   info.text = text.lines;
@@ -178,7 +180,7 @@ void draw_debug_view(const RenderOptions& o, const Model& model, const MaterialL
     }
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const RgbImage img = engine->draw_view(kind, pose, view, info);
+  const RgbImage img = raster.draw_view(*engine, kind, pose, view, info);
   write_png_rgb(o.out.out, img.width, img.height, img.rgb);
   out["view"] = o.view;
   out["images"] = {o.out.out};
@@ -219,18 +221,19 @@ void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
     OverlayText t;
     t.lines = {sc.object.model + "  " + format_iso8601_utc(sc.time.start),
                "phase " + fixed(f.phase_angle_deg, 2) + " deg, range " + fixed(f.range_m / 1e3, 1) + " km",
-               "attitude " + sc.attitude.model};
+               "attitude " + std::string(to_string(sc.attitude.model))};
     t.angles = f.angles;
     t.omega_body_radps = f.omega_body_radps;
     draw_debug_view(o, sim.model(), sim.assets()->materials, sc.render, f.pose, {f.sun_dir_body, f.obs_dir_body, std::nullopt},
                     t, out);
   } else if (!o.out.out.empty()) {
-    out["images"] = write_frame(o.out.out, images, image_options(o));
+    out["images"] = write_images_via_temp(o.out.out, "--out", [&](const std::string& t) { return write_frame(t, images, image_options(o)); });
   }
   std::cout << out.dump(2) << "\n";
 }
 
 void run(const GlobalOptions& g, const RenderOptions& o) {
+  if (!o.out.out.empty()) check_output_path(o.out.out, "--out");  // before any rendering: exit 2, as every command
   if (!o.scenario.empty()) return run_scenario(g, o);
   if (!o.epoch.empty()) throw InputError(ErrorCode::missing_field, "--epoch", "needs --scenario");
   for (auto [value, flag] : {std::pair{&o.model, "--model"}, {&o.sun_dir, "--sun-dir"}, {&o.obs_dir, "--obs-dir"}})
@@ -280,7 +283,7 @@ void run(const GlobalOptions& g, const RenderOptions& o) {
   const RenderResult r = engine->render(rm.pose, view, 0, o.out.out.empty() ? nullptr : &images);
 
   json out = summary(engine_name, o.model, s, r, sun, obs, s.seed);
-  if (!o.out.out.empty()) out["images"] = write_frame(o.out.out, images, image_options(o));
+  if (!o.out.out.empty()) out["images"] = write_images_via_temp(o.out.out, "--out", [&](const std::string& t) { return write_frame(t, images, image_options(o)); });
   std::cout << out.dump(2) << "\n";
 }
 

@@ -17,7 +17,9 @@ namespace glint::cli {
 namespace {
 
 std::atomic<bool> g_cancel{false};
-extern "C" void on_signal(int) { g_cancel.store(true); }
+// During a survey a signal cancels cleanly (finished curves kept for --resume) instead of the
+// process-wide cleanup-and-exit handler (dynamics/util/temp_files.hpp), which is restored after.
+void on_survey_signal(int) { g_cancel.store(true); }
 
 struct SurveyArgs {
   std::string survey, out, keep = "spectra", shard = "0/1";
@@ -70,8 +72,8 @@ Command add_survey_command(CLI::App& app, const GlobalOptions& global) {
     ro.progress = global.quiet ? Progress::Mode::quiet : Progress::Mode::automatic;
     ro.cancel = &g_cancel;
     g_cancel = false;
-    auto old_int = std::signal(SIGINT, on_signal);
-    auto old_term = std::signal(SIGTERM, on_signal);
+    auto old_int = std::signal(SIGINT, on_survey_signal);
+    auto old_term = std::signal(SIGTERM, on_survey_signal);
     server::SurveyRunReport rep;
     try {
       rep = server::run_survey(spec, ro);

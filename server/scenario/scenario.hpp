@@ -7,22 +7,26 @@
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
+#include "dynamics/util/json_parse.hpp"
+
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "dynamics/attitude/attitude_config.hpp"
 #include "dynamics/time/epoch.hpp"
+#include "renderer/model/model.hpp"
 #include "renderer/integrator/render_settings.hpp"
-#include "dynamics/util/json_text.hpp"
+#include "dynamics/util/json_parse.hpp"
 
 namespace glint::server {
 
 inline constexpr const char* kScenarioSchema = "glint.scenario/1";
 
 struct ArticulationSpec {
-  enum class Law { fixed, sun_tracking, table };
+  using Law = render::ArticulationLaw;  // parsed once, with the model files' names
   Law law = Law::fixed;
   double angle_rad = 0.0;                    ///< [rad] for fixed
   std::vector<double> table_t_s;             ///< [s] since start, increasing, for table
@@ -59,7 +63,7 @@ struct TimeSpec {
 };
 
 struct AttitudeSpec {
-  std::string model;          ///< torque_free | perturbed | tabulated | pointing
+  AttitudeModel model = AttitudeModel::torque_free;  ///< to_string() for output
   nlohmann::json settings;    ///< the whole attitude object, parsed by the attitude layer
 };
 
@@ -93,13 +97,16 @@ struct Scenario {
   ObservingSpec observing;
   OutputSpec outputs;
   nlohmann::json source;   ///< the document as given (echoed into outputs)
+  std::string base_dir;    ///< folder relative paths resolve against (the scenario file's; "" = current)
 };
 
 /// Parses and validates a scenario document (schema-level: types, ranges, cross-field rules).
-Scenario parse_scenario(const nlohmann::json& document);
+/// Relative file paths in it (attitude tables) resolve against `base_dir` (the scenario file's
+/// folder; empty: the current folder).
+Scenario parse_scenario(const nlohmann::json& document, const std::string& base_dir = "");
 /// Reads a file (JSON syntax errors name line and column) and parses it.
 Scenario load_scenario_file(const std::string& path);
-/// Parses JSON text; syntax errors become InputError(ErrorCode::invalid_json) at origin:line:column.
+/// Strict JSON text parsing (depth limit, duplicate keys): dynamics/util/json_parse.hpp.
 using glint::parse_json_text;
 
 /// Upper bound on epochs in one scenario (memory and time guard; surveys split larger work).

@@ -3,7 +3,12 @@
 // parses, the site and model exist, the bands are known, the attitude settings are complete.
 // Run before any work starts, so a bad scenario fails in milliseconds. The checks build what
 // they check, and return it, so the pipeline does not load anything a second time.
+// The curve checks also cover everything simulate meets before its first epoch: the orbit
+// propagates over the whole span (a warning when the element set is far from it), joint and
+// attitude tables cover the span; the full check adds the perturbed dense-history budget.
+// `glint validate` runs the full check, so it says ok only for scenarios simulate runs.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +32,9 @@ struct ObjectReferences {
 struct CurveReferences {
   std::shared_ptr<const OrbitPropagator> orbit;
   Site site;
+  /// The first epoch the orbit cannot reach because it decays (SGP4); it and every later epoch
+  /// become rows flagged `decayed`. Empty: every epoch is computable.
+  std::optional<std::size_t> decay_index;
 };
 
 struct ScenarioReferences {

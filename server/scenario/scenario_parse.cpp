@@ -1,14 +1,15 @@
 // Schema-level parsing of glint.scenario/1. Each section has its own small reader; all of them
 // consume every key they accept and finish() rejects the rest.
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "dynamics/core/constants.hpp"
 #include "dynamics/core/error.hpp"
+#include "dynamics/util/json_parse.hpp"
 #include "dynamics/util/json_reader.hpp"
 #include "renderer/integrator/make_render_engine.hpp"
-#include "dynamics/util/json_text.hpp"
 #include "server/scenario/scenario.hpp"
 
 namespace glint::server {
@@ -18,15 +19,11 @@ constexpr double kDeg = kPi / 180.0;
 
 ArticulationSpec parse_articulation(JsonReader r) {
   ArticulationSpec a;
-  std::string law = r.get_enum("law", {"fixed", "sun_tracking", "table"});
-  if (law == "fixed") {
-    a.law = ArticulationSpec::Law::fixed;
+  a.law = r.get_enum_as<ArticulationSpec::Law>("law", render::articulation_law_names());
+  if (a.law == ArticulationSpec::Law::fixed) {
     a.angle_rad = r.get_number("angle_deg", Range::closed(-360.0, 360.0)) * kDeg;
-  } else if (law == "sun_tracking") {
-    a.law = ArticulationSpec::Law::sun_tracking;
-  } else {
-    a.law = ArticulationSpec::Law::table;
-    a.table_t_s = r.get_numbers("t_s", 0, Range::non_negative());
+  } else if (a.law == ArticulationSpec::Law::table) {
+    a.table_t_s = r.get_numbers("t_s", 0);  // the light curve's t_s; may start before 0 to cover an exposure
     std::vector<double> deg = r.get_numbers("angle_deg", 0, Range::closed(-360.0, 360.0));
     if (a.table_t_s.size() < 2) r.fail("t_s", ErrorCode::out_of_range, "a table needs at least 2 entries");
     if (deg.size() != a.table_t_s.size())
@@ -83,6 +80,31 @@ ObjectSpec parse_object(JsonReader r) {
   return o;
 }
 
+// A state vector must describe a bound two-body orbit that stays above the Earth's surface:
+// zero angular momentum (radial velocity) makes the Kepler solution degenerate, and an orbit
+// whose perigee is inside the Earth is not one Glint can observe (docs/scenario.md).
+void check_state_orbit(JsonReader& s, const Eigen::Vector3d& r, const Eigen::Vector3d& v) {
+  constexpr double kMuEarth = 3.986004418e14;      // m^3/s^2 (WGS 84 / EGM96)
+  constexpr double kEarthEquatorialR_m = 6378137.0;  // WGS 84
+  const double rn = r.norm(), vn = v.norm();
+  if (rn < kEarthEquatorialR_m)
+    s.fail("r_gcrs_m", ErrorCode::out_of_range, "position is inside the Earth (|r| = " + std::to_string(rn / 1e3) + " km < 6378.137 km); units are metres");
+  if (!(vn > 0.0)) s.fail("v_gcrs_mps", ErrorCode::out_of_range, "velocity must be non-zero; units are m/s");
+  const double h = r.cross(v).norm();
+  if (h < 1e-9 * rn * vn)
+    s.fail("v_gcrs_mps", ErrorCode::out_of_range, "velocity is parallel to the position (zero angular momentum): a radial trajectory is not an orbit");
+  const double energy = 0.5 * vn * vn - kMuEarth / rn;
+  if (energy >= 0.0)
+    s.fail("v_gcrs_mps", ErrorCode::out_of_range, "not a bound orbit: specific energy " + std::to_string(energy) +
+                                              " J/kg must be < 0 (|v| below escape speed " + std::to_string(std::sqrt(2 * kMuEarth / rn)) + " m/s)");
+  const double a = -kMuEarth / (2.0 * energy);
+  const double e = std::sqrt(std::max(0.0, 1.0 - h * h / (kMuEarth * a)));
+  const double perigee_m = a * (1.0 - e);
+  if (perigee_m < kEarthEquatorialR_m)
+    s.fail("v_gcrs_mps", ErrorCode::out_of_range, "the orbit's perigee (" + std::to_string(perigee_m / 1e3) +
+                                              " km from the centre) is below the Earth's surface (6378.137 km)");
+}
+
 OrbitSpec parse_orbit(JsonReader r) {
   OrbitSpec o;
   std::string kind = r.one_of({"tle", "state"});
@@ -98,8 +120,7 @@ OrbitSpec parse_orbit(JsonReader r) {
     auto vv = s.get_numbers("v_gcrs_mps", 3);
     o.r_gcrs_m = {rv[0], rv[1], rv[2]};
     o.v_gcrs_mps = {vv[0], vv[1], vv[2]};
-    if (o.r_gcrs_m.norm() < 6.3e6) s.fail("r_gcrs_m", ErrorCode::out_of_range, "position is inside the Earth (|r| < 6300 km); units are metres");
-    if (o.v_gcrs_mps.norm() <= 0.0) s.fail("v_gcrs_mps", ErrorCode::out_of_range, "velocity must be non-zero; units are m/s");
+    check_state_orbit(s, o.r_gcrs_m, o.v_gcrs_mps);
     s.finish();
   }
   r.finish();
@@ -165,7 +186,7 @@ TimeSpec parse_time(JsonReader r) {
 
 AttitudeSpec parse_attitude(JsonReader r, const nlohmann::json& raw) {
   AttitudeSpec a;
-  a.model = r.get_enum("model", {"torque_free", "perturbed", "tabulated", "pointing"});
+  a.model = r.get_enum_as<AttitudeModel>("model", attitude_model_names());
   a.settings = raw;  // the attitude layer reads (and strictly checks) the rest
   return a;
 }
@@ -199,7 +220,7 @@ RenderSpec parse_render(JsonReader r) {
     r.fail("max_spp", ErrorCode::inconsistent, "max_spp (" + std::to_string(s.max_spp) + ") must be >= spp (" + std::to_string(s.spp) + ")");
   s.max_depth = int_setting(r, set::max_depth);
   s.resolution = int_setting(r, set::resolution);
-  s.seed = static_cast<std::uint64_t>(r.opt_int("seed", 0, INT64_MAX).value_or(static_cast<std::int64_t>(set::seed_default)));
+  s.seed = r.opt_uint64("seed").value_or(set::seed_default);
   s.earthshine = r.get_bool_or("earthshine", false);
   s.earth_albedo = real_setting(r, set::earth_albedo);
   r.finish();
@@ -226,7 +247,7 @@ OutputSpec parse_outputs(JsonReader r) {
 
 }  // namespace
 
-Scenario parse_scenario(const nlohmann::json& doc) {
+Scenario parse_scenario(const nlohmann::json& doc, const std::string& base_dir) {
   JsonReader r(doc, "");
   Scenario s;
   std::string schema = r.get_string("schema");
@@ -244,11 +265,19 @@ Scenario parse_scenario(const nlohmann::json& doc) {
   if (auto o = r.opt_object("outputs")) s.outputs = parse_outputs(*o);
   r.finish();
   s.source = doc;
+  // Relative file paths in a scenario resolve against the scenario file's folder, not the
+  // current one (docs/scenario.md); the echoed source keeps what the user wrote.
+  s.base_dir = base_dir;
+  auto& a = s.attitude.settings;
+  if (!base_dir.empty() && a.is_object() && a.contains("file") && a["file"].is_string()) {
+    const std::filesystem::path f(a["file"].get<std::string>());
+    if (f.is_relative() && !f.empty()) a["file"] = (std::filesystem::path(base_dir) / f).lexically_normal().string();
+  }
   return s;
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  return parse_scenario(read_json_file(path, "cannot open the scenario file"));
+  return parse_scenario(parse_json_file(path, "scenario file"), std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace glint::server

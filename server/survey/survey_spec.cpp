@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "dynamics/core/error.hpp"
+#include "dynamics/util/input_file.hpp"
+#include "dynamics/util/json_parse.hpp"
 #include "dynamics/util/json_reader.hpp"
 #include "server/output/number_format.hpp"
 #include "server/scenario/scenario.hpp"
@@ -233,11 +235,7 @@ SurveySpec parse_survey(const nlohmann::json& doc, const std::string& base_dir) 
   if (base.is_string()) {
     std::filesystem::path bp(base.get<std::string>());
     if (bp.is_relative()) bp = std::filesystem::path(base_dir) / bp;
-    std::ifstream in(bp, std::ios::binary);
-    if (!in) throw InputError(ErrorCode::file_not_found, "/base", "cannot open the base scenario " + bp.string());
-    std::stringstream ss;
-    ss << in.rdbuf();
-    s.base = parse_json_text(ss.str(), bp.string());
+    s.base = parse_json_text(read_input_file(bp.string(), "/base", "base scenario"), bp.string());
     parse_base(s.base, bp.string());
   } else if (base.is_object()) {
     s.base = base;
@@ -277,12 +275,8 @@ SurveySpec parse_survey(const nlohmann::json& doc, const std::string& base_dir) 
 }
 
 SurveySpec load_survey_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(ErrorCode::file_not_found, path, "cannot open the survey file");
-  std::stringstream ss;
-  ss << in.rdbuf();
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_survey(parse_json_text(ss.str(), path), dir.empty() ? "." : dir);
+  return parse_survey(parse_json_file(path, "survey file"), dir.empty() ? "." : dir);
 }
 
 SurveyCurve survey_curve(const SurveySpec& s, std::size_t index) {

@@ -37,8 +37,11 @@ ok '[ -z "$(awk -F, "NR>1 && \$3==\"\"" "$tmp/out/lightcurve.csv")" ]' "magnitud
 "$glint" -q simulate "$tmp/s.json" --out "$tmp/seed0" > /dev/null 2>&1
 ok 'python3 -c "import json,sys; m=json.load(open(sys.argv[1]))[\"metadata\"]; sys.exit(not (m[\"scenario\"][\"render\"][\"seed\"] == 9 and m[\"seed\"] == 9 and m[\"scenario\"][\"render\"][\"spp\"] == 4))" "$tmp/seed9/lightcurve.json"' "--seed 9 echoed in the scenario"
 ok '! cmp -s "$tmp/seed9/lightcurve.csv" "$tmp/seed0/lightcurve.csv"' "--seed changes the noise"
-"$glint" -q simulate "$tmp/s.json" --out "$tmp/seedbig" --seed 18446744073709551615 > "$tmp/err" 2>&1; rc=$?
-ok '[ $rc -eq 2 ] && grep -q -- "--seed" "$tmp/err"' "a seed beyond the scenario's range (2^63 - 1) is an input error on --seed (got $rc)"
+# Seeds take the full unsigned 64-bit range exactly (docs/limits.md); beyond it is an input error.
+"$glint" -q simulate "$tmp/s.json" --out "$tmp/seedmax" --seed 18446744073709551615 > /dev/null 2>&1; rc=$?
+ok '[ $rc -eq 0 ] && python3 -c "import json,sys; sys.exit(json.load(open(sys.argv[1]))[\"metadata\"][\"seed\"] != 18446744073709551615)" "$tmp/seedmax/lightcurve.json"' "seed 2^64 - 1 runs and is echoed exactly (got $rc)"
+"$glint" -q simulate "$tmp/s.json" --out "$tmp/seedbig" --seed 18446744073709551616 > "$tmp/err" 2>&1; rc=$?
+ok '[ $rc -eq 2 ] && grep -q -- "--seed" "$tmp/err"' "a seed beyond 2^64 - 1 is an input error on --seed (got $rc)"
 
 scenario -10 "" > "$tmp/bad.json"
 "$glint" -q simulate "$tmp/bad.json" --out "$tmp/bad" > "$tmp/err" 2>&1; rc=$?
