@@ -104,7 +104,7 @@ def main():
     ap.add_argument("--seeds", type=int, default=16)
     ap.add_argument("--ref-seeds", type=int, default=8)
     ap.add_argument("--ref-spp", type=int, default=1024)
-    ap.add_argument("--spp", default="4,16,64")
+    ap.add_argument("--spp", default="1,4,16,64")
     ap.add_argument("--views", default="0,1,2,3,4")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--glint-json", help="saved output of `bench_lambert_goes glint` (else it is run)")
@@ -143,10 +143,19 @@ def main():
             print(f"       mitsuba {r['sampler']:>11} spp {r['spp']:>4}: err {100 * r['true_rel_err']:.3f}% "
                   f"{r['ms']:.2f} ms -> t1% {r['time_to_1pct_ms']:.2f} ms", flush=True)
         result.append({"view": i, "phase_deg": view["phase_deg"], "glint": g, "mitsuba": m})
-    ratios = sorted(r["glint"]["runs"] and min(x["time_to_1pct_ms"] for x in r["glint"]["runs"]) /
-                    min(x["time_to_1pct_ms"] for x in r["mitsuba"]["runs"]) for r in result)
-    print(f"glint / mitsuba time to a true 1%: median {ratios[len(ratios) // 2]:.3f}, "
-          f"range {ratios[0]:.3f} - {ratios[-1]:.3f} over {len(ratios)} views")
+    def best(runs):
+        return min(x["time_to_1pct_ms"] for x in runs)
+
+    def direct(runs):  # the cheapest measured setting whose true error is <= 1% (no extrapolation)
+        ok = [x["ms"] for x in runs if x["true_rel_err"] <= 0.01]
+        return min(ok) if ok else float("nan")
+
+    ratios = sorted(best(r["glint"]["runs"]) / best(r["mitsuba"]["runs"]) for r in result)
+    print(f"glint / mitsuba time to a true 1% (t x (err/1%)^2, best setting each): median "
+          f"{ratios[len(ratios) // 2]:.3f}, range {ratios[0]:.3f} - {ratios[-1]:.3f} over {len(ratios)} views")
+    print("cheapest measured render with a true error <= 1% (ms): " + ", ".join(
+        f"view {r['view']}: glint {direct(r['glint']['runs']):.2f} / mitsuba {direct(r['mitsuba']['runs']):.2f}"
+        for r in result))
     if a.out:
         with open(a.out, "w") as f:
             json.dump(result, f, indent=1)
