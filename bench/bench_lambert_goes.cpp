@@ -6,7 +6,7 @@
 //   bench_lambert_goes export DIR [--resolution R]
 //       writes DIR/part_<i>.ply (body-frame triangles, vertex normals where the model has them)
 //       and DIR/views.json (per view: Sun and observer directions, Glint's orthographic frame)
-//   bench_lambert_goes glint [--seeds N] [--ref-seeds R] [--threads T] [--resolution R] [--spp a,b,..]
+//   bench_lambert_goes [glint] [--seeds N] [--ref-seeds R] [--threads T] [--resolution R] [--spp a,b,..]
 //       per view: an unbiased reference (mean of R renders at res 128 spp 256, seeds disjoint
 //       from the judged ones), then per spp the true rms relative error over N seeds, the mean
 //       render time and the time to a true 1% (t × (err/1%)², reference noise removed). JSON.
@@ -154,13 +154,15 @@ int do_glint(int seeds, int ref_seeds, int resolution, const std::vector<int>& s
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
+  // no command: the Glint side with its defaults (so `glint.sh bench` runs it like any bench)
+  const bool named = argc >= 2 && argv[1][0] != '-';
+  const std::string cmd = named ? argv[1] : "glint";
+  if (cmd != "export" && cmd != "glint") {
     std::fprintf(stderr, "usage: bench_lambert_goes export DIR [--resolution R] | glint [options]\n");
     return 2;
   }
-  const std::string cmd = argv[1];
   std::string dir;
-  int i0 = 2;
+  int i0 = named ? 2 : 1;
   if (cmd == "export") {
     if (argc < 3) return 2;
     dir = argv[2], i0 = 3;
