@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -245,11 +246,11 @@ int main(int argc, char** argv) {
     bool goes8;
     std::string materials;
     double phase, ref_rel_se;
-    std::vector<double> true_rel, reported_rel, ratio, ms, t1pct_ms;
+    std::vector<double> true_rel, reported_rel, ratio, ms, t1pct_ms, t1pct_cpu_ms;
   };
   std::vector<Row> rows;
   if (!csv)
-    std::printf("%-38s %6s %9s %7s | per mode: true%% rep%% ratio ms [t1%% ms]\n", "geometry", "phase", "I_ref m2",
+    std::printf("%-38s %6s %9s %7s | per mode: true%% rep%% ratio ms [t1%% ms, t1%% cpu-ms/threads]\n", "geometry", "phase", "I_ref m2",
                 "ref se%");
   else
     std::printf("geometry,materials,sun_dir_body,obs_dir_body,phase_deg,I_ref_m2,ref_rel_se,mode,true_rel,reported_rel,ratio,ms,time_to_1pct_ms\n");
@@ -299,12 +300,13 @@ int main(int argc, char** argv) {
       if (!csv) std::printf("%-38s %6.1f   (dark: I_ref = %.3g, skipped)\n", g.name.c_str(), phase_deg(g), ref.mean);
       continue;
     }
-    Row row{g.name, g.goes8, g.materials, phase_deg(g), ref.rel_se, {}, {}, {}, {}, {}};
+    Row row{g.name, g.goes8, g.materials, phase_deg(g), ref.rel_se, {}, {}, {}, {}, {}, {}};
     if (!csv) std::printf("%-38s %6.1f %9.4g %7.2f |", g.name.c_str(), row.phase, ref.mean, 100 * ref.rel_se);
     for (const Mode& mode : modes) {
       const PathTracer pt(model, lib, mode.s, wrinkles);
       double se2 = 0, rep2 = 0;
       const auto t0 = Clock::now();
+      const std::clock_t c0 = std::clock();
       for (int k = 0; k < seeds; ++k) {  // epochs 0..seeds-1: independent scrambles
         const auto r = pt.render(pose, view, static_cast<std::uint64_t>(k), nullptr);
         const double e = r.bands[0].intensity_m2 / ref.mean - 1;
@@ -312,12 +314,16 @@ int main(int argc, char** argv) {
         rep2 += std::pow(r.bands[0].sigma_m2 / ref.mean, 2);
       }
       const double ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count() / seeds;
+      // CPU time of all threads / threads: the wall time on an otherwise idle machine if the
+      // threads were busy throughout (the shared machine inflates wall-clock times several-fold)
+      const double cpu_ms = 1e3 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC / seeds / threads;
       const double true_rel = std::sqrt(std::max(0.0, se2 / seeds - ref.rel_se * ref.rel_se));
       const double rep_rel = std::sqrt(rep2 / seeds);
       const double ratio = rep_rel > 0 ? true_rel / rep_rel : INFINITY;
       const double t1 = mode.adaptive() ? NAN : ms * std::pow(true_rel / 0.01, 2);
+      const double t1_cpu = mode.adaptive() ? NAN : cpu_ms * std::pow(true_rel / 0.01, 2);
       row.true_rel.push_back(true_rel), row.reported_rel.push_back(rep_rel), row.ratio.push_back(ratio);
-      row.ms.push_back(ms), row.t1pct_ms.push_back(t1);
+      row.ms.push_back(ms), row.t1pct_ms.push_back(t1), row.t1pct_cpu_ms.push_back(t1_cpu);
       if (csv)
         std::printf("\"%s\",%s,\"%.5f,%.5f,%.5f\",\"%.5f,%.5f,%.5f\",%.2f,%.6g,%.5f,\"%s\",%.5f,%.5f,%.4f,%.3f,%.3f\n",
                     g.name.c_str(), g.materials.c_str(), g.sun.x(), g.sun.y(), g.sun.z(), g.obs.x(), g.obs.y(), g.obs.z(),
@@ -325,7 +331,7 @@ int main(int argc, char** argv) {
       else if (mode.adaptive())
         std::printf(" %6.2f %6.2f %5.2f %6.1f |", 100 * true_rel, 100 * rep_rel, ratio, ms);
       else
-        std::printf(" %6.2f %6.2f %5.2f %6.1f %7.1f |", 100 * true_rel, 100 * rep_rel, ratio, ms, t1);
+        std::printf(" %6.2f %6.2f %5.2f %6.1f %7.1f %7.1f |", 100 * true_rel, 100 * rep_rel, ratio, ms, t1, t1_cpu);
     }
     if (!csv) std::printf("\n");
     std::fflush(stdout);
@@ -336,16 +342,17 @@ int main(int argc, char** argv) {
   std::printf("\nsummary over %zu geometries (%d seeds each, reference %d seeds at res %d spp %d):\n", rows.size(),
               seeds, ref_seeds, ref_s.resolution, ref_s.spp);
   for (size_t m = 0; m < modes.size(); ++m) {
-    std::vector<double> ratio, goes_true, goes_t1, lambert_t1;
+    std::vector<double> ratio, goes_true, goes_t1, lambert_t1, goes_t1_cpu, lambert_t1_cpu;
     int in_band = 0, below_third = 0;
     for (const auto& r : rows) {
       ratio.push_back(r.ratio[m]);
       in_band += r.ratio[m] >= 0.6 && r.ratio[m] <= 1.6;
       below_third += r.ratio[m] > 3.0;  // reported σ below a third of the true error
-      if (r.materials == "lambert") lambert_t1.push_back(r.t1pct_ms[m]);
+      if (r.materials == "lambert") lambert_t1.push_back(r.t1pct_ms[m]), lambert_t1_cpu.push_back(r.t1pct_cpu_ms[m]);
       if (r.goes8 && r.materials == "real") {
         goes_true.push_back(r.true_rel[m]);
         goes_t1.push_back(r.t1pct_ms[m]);
+        goes_t1_cpu.push_back(r.t1pct_cpu_ms[m]);
       }
     }
     int reach = 0;
@@ -357,8 +364,10 @@ int main(int argc, char** argv) {
     if (modes[m].adaptive())
       std::printf("  %-28s GOES 8 geometries with true error <= 1.2%%: %d/%zu\n", "", reach, goes_true.size());
     else
-      std::printf("  %-28s GOES 8 time to true 1%%: median %.1f ms, 90%% %.1f ms; all-Lambertian GOES: median %.1f ms\n",
-                  "", quantile(goes_t1, 0.5), quantile(goes_t1, 0.9), quantile(lambert_t1, 0.5));
+      std::printf("  %-28s GOES 8 time to true 1%%: median %.1f ms, 90%% %.1f ms; all-Lambertian GOES: median %.1f ms\n"
+                  "  %-28s from CPU time / threads: median %.2f ms, 90%% %.1f ms; all-Lambertian GOES: median %.2f ms\n",
+                  "", quantile(goes_t1, 0.5), quantile(goes_t1, 0.9), quantile(lambert_t1, 0.5), "",
+                  quantile(goes_t1_cpu, 0.5), quantile(goes_t1_cpu, 0.9), quantile(lambert_t1_cpu, 0.5));
   }
   return 0;
 }
