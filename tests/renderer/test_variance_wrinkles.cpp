@@ -6,6 +6,8 @@
 // treatments agree to a stated tolerance. (The renderer's own estimate of the statistical mean
 // is judged against a quadrature in test_variance_calibration.cpp.)
 #include <catch2/catch.hpp>
+#include <tbb/global_control.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +18,7 @@
 #include "renderer/model/articulation.hpp"
 #include "renderer/material/wrinkle_slopes.hpp"
 #include "renderer/sampling/hash.hpp"
+#include "renderer/scene/model_source.hpp"
 #include "scene_builders.hpp"
 
 using namespace glint::render;
@@ -158,4 +161,37 @@ TEST_CASE("statistical wrinkles cut the variance of a wrinkled glint", "[varianc
   }
   INFO("mean reported rel σ: explicit " << rel_sigma[0] << ", statistical " << rel_sigma[1]);
   CHECK(rel_sigma[1] < 0.25 * rel_sigma[0]);
+}
+
+TEST_CASE("statistical wrinkles and facet importance are bit-identical for any thread count", "[variance][wrinkles]") {
+  // GOES 8 with its real materials (wrinkled MLI and Kapton, vertex-normal sail and boom):
+  // fixed and adaptive renders, 1 vs 2 threads, and two concurrent calls.
+  const Model m = resolve_model(GLINT_ASSETS_DIR, "goes8");
+  const MaterialLibrary lib = MaterialLibrary::load_directory(std::string(GLINT_ASSETS_DIR) + "/materials");
+  const Pose pose = pose_model(m);
+  const ViewGeometry view{Vec3(0.3, -0.5, 0.8).normalized(), Vec3(0.05, -0.09, 1).normalized(), std::nullopt};
+  for (double target : {0.0, 0.01}) {
+    RenderSettings s;
+    s.bands = {"V", "R"};
+    s.spp = 4;
+    s.resolution = 32;
+    s.target_rel_noise = target;
+    const PathTracer pt(m, lib, s);
+    auto run = [&](int threads) {
+      tbb::global_control gc(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+      return pt.render(pose, view, SampleKey{2, 5}, nullptr);
+    };
+    const RenderResult a = run(1), b = run(2);
+    RenderResult c1, c2;
+    tbb::parallel_invoke([&] { c1 = pt.render(pose, view, SampleKey{2, 5}, nullptr); },
+                         [&] { c2 = pt.render(pose, view, SampleKey{2, 5}, nullptr); });
+    for (size_t k = 0; k < 2; ++k) {
+      CHECK(a.bands[k].intensity_m2 == b.bands[k].intensity_m2);
+      CHECK(a.bands[k].sigma_m2 == b.bands[k].sigma_m2);
+      CHECK(a.bands[k].intensity_m2 == c1.bands[k].intensity_m2);
+      CHECK(c1.bands[k].intensity_m2 == c2.bands[k].intensity_m2);
+      CHECK(a.bands[k].intensity_m2 > 0.0);
+    }
+    CHECK(a.rays == b.rays);
+  }
 }
