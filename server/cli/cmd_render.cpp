@@ -23,13 +23,10 @@
 #include "dynamics/core/error.hpp"
 #include "renderer/film/image_io.hpp"
 #include "renderer/integrator/make_render_engine.hpp"
-#include "renderer/model/mass_properties.hpp"
-#if GLINT_HAVE_RASTER
-#include "renderer/raster/raster_engine.hpp"
-#endif
 #include "renderer/material/material.hpp"
 #include "renderer/scene/primitives.hpp"
 #include "server/cli/commands.hpp"
+#include "server/cli/debug_view.hpp"
 #include "server/cli/global_options.hpp"
 #include "server/cli/output_file.hpp"
 #include "server/pipeline/scenario_objects.hpp"
@@ -43,11 +40,6 @@ namespace {
 using nlohmann::json;
 using namespace glint::render;
 
-struct OverlayText {  // what the overlay view writes beside the geometry
-  std::vector<std::string> lines;
-  JointAngles angles;
-  std::optional<Eigen::Vector3d> omega_body_radps;
-};
 
 struct RenderOptions {
   std::string scenario, epoch;
@@ -133,56 +125,18 @@ ImageOptions image_options(const RenderOptions& o) {
   return io;
 }
 
-std::string fixed(double v, int digits) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
-
-std::string sci(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
-
 // --view: one debug image from the raster engine, written as PNG; the JSON names it.
 void draw_debug_view(const RenderOptions& o, const Model& model, const MaterialLibrary& materials,
-                     const RenderSettings& s, const Pose& pose, const ViewGeometry& view, OverlayText text, json& out) {
-#if GLINT_HAVE_RASTER
-  const DebugView kind = parse_debug_view(o.view, "--view");
+                     const RenderSettings& s, const Pose& pose, const ViewGeometry& view, const OverlayText& text, json& out) {
+  check_debug_view(o.view, "--view");
   if (o.out.out.empty()) throw InputError(ErrorCode::missing_field, "--out", "--view needs --out FILE.png");
   if (std::filesystem::path(o.out.out).extension() != ".png")
     throw InputError(ErrorCode::invalid_value, "--out", "a view is written as PNG: expected FILE.png, got '" + o.out.out + "'");
-  RenderSettings rs = s;
-  rs.earthshine = false;  // the raster engine draws direct sunlight only
-  const auto engine = make_raster_engine(model, materials, rs);
-  const RenderResult r = engine->render(pose, view, 0, nullptr);
-  OverlayInfo info;
-  info.text = text.lines;
-  for (size_t b = 0; b < s.bands.size(); ++b)
-    info.text.push_back("I_" + s.bands[b] + " = " + sci(r.bands[b].intensity_m2) + " m^2 (raster)");
-  if (!model.parts.empty() && model.mass.mass_kg > 0.0) {
-    const MassState ms = mass_properties_at(model, text.angles.empty() ? JointAngles{} : text.angles);
-    info.principal_axes = ms.body_from_principal;
-    info.com_body_m = ms.com_body_m;
-    if (text.omega_body_radps && text.omega_body_radps->norm() > 0.0) {
-      const Eigen::Vector3d h = ms.inertia_body_kgm2 * *text.omega_body_radps;
-      info.h_body = h.normalized();
-      const double hn = h.norm(), w = text.omega_body_radps->norm();
-      const double id = hn * hn / (2.0 * 0.5 * text.omega_body_radps->dot(ms.inertia_body_kgm2 * *text.omega_body_radps));
-      info.text.push_back("|H| = " + sci(hn) + " kg m^2/s, |w| = " + sci(w) + " rad/s, I_d = " + sci(id) + " kg m^2");
-    }
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  const RgbImage img = engine->draw_view(kind, pose, view, info);
+  const DebugImage img = draw_debug_image(o.view, "--view", model, materials, s, pose, view, text);
   write_png_rgb(o.out.out, img.width, img.height, img.rgb);
   out["view"] = o.view;
   out["images"] = {o.out.out};
-  out["view_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-#else
-  (void)model, (void)materials, (void)s, (void)pose, (void)view, (void)text, (void)out;
-  throw InputError(ErrorCode::invalid_value, "--view", "this build has no raster engine (OSMesa was not found)");
-#endif
+  out["view_s"] = img.view_s;
 }
 
 // --scenario F [--epoch T]: the view the light-curve pipeline renders at that epoch (geometry,
@@ -212,12 +166,7 @@ void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
                      sc.render.seed);
   out["epoch_utc"] = format_iso8601_utc(sc.time.start);
   if (!o.view.empty()) {
-    OverlayText t;
-    t.lines = {sc.object.model + "  " + format_iso8601_utc(sc.time.start),
-               "phase " + fixed(f.phase_angle_deg, 2) + " deg, range " + fixed(f.range_m / 1e3, 1) + " km",
-               "attitude " + sc.attitude.model};
-    t.angles = f.angles;
-    t.omega_body_radps = f.omega_body_radps;
+    const OverlayText t = frame_overlay_text(sc, f);
     draw_debug_view(o, sim.model(), sim.assets()->materials, sc.render, f.pose, {f.sun_dir_body, f.obs_dir_body, std::nullopt},
                     t, out);
   } else if (!o.out.out.empty()) {
@@ -264,9 +213,7 @@ void run(const GlobalOptions& g, const RenderOptions& o) {
   if (!o.view.empty()) {
     json out = summary(engine_name, o.model, s, RenderResult{std::vector<BandIntensity>(s.bands.size()), 0, 0, 0, 0, 0, 0},
                        sun, obs, s.seed);
-    OverlayText t;
-    t.lines = {o.model, "phase " + fixed(out["phase_angle_deg"].get<double>(), 2) + " deg"};
-    t.angles = rm.angles;
+    const OverlayText t = model_overlay_text(o.model, out["phase_angle_deg"].get<double>(), rm.angles);
     draw_debug_view(o, rm.model, materials, s, rm.pose, view, t, out);
     out.erase("bands"), out.erase("render_s"), out.erase("spp"), out.erase("rays");
     std::cout << out.dump(2) << "\n";
@@ -308,9 +255,7 @@ Command add_render_command(CLI::App& app, const GlobalOptions& global) {
   add_compute_options(*cmd, o->threads, o->settings.seed);
   add_output_options(*cmd, o->out, false);
   std::string views;
-#if GLINT_HAVE_RASTER
-  for (const auto& n : debug_view_names()) views += (views.empty() ? "" : "|") + n;
-#endif
+  for (const auto& n : debug_view_list()) views += (views.empty() ? "" : "|") + n;
   cmd->add_option("--view", o->view, "Debug view from the raster engine (" + views + "), written to --out FILE.png");
   cmd->add_option("--exposure", o->exposure, "PNG: radiance [1/sr] mapped to white (0 = automatic)");
   cmd->add_flag("--false-colour", o->false_colour, "PNG: inferno colour map of log radiance");

@@ -22,6 +22,7 @@ struct PreparedView {
   render::Model model;
   render::MaterialLibrary materials;
   render::Pose pose;
+  render::JointAngles angles;                    ///< the pose's joint angles [rad] (overlay view)
   std::unique_ptr<render::RenderEngine> engine;  ///< built over model and materials above
 };
 

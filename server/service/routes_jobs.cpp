@@ -53,7 +53,7 @@ void add_job_routes(Router& r, ServiceContext& ctx) {
     refuse_file_references(doc);
     const server::Scenario sc = server::parse_scenario(doc);
     server::check_scenario_references(sc, ctx.config.assets_dir);
-    check_work_budget(scenario_work_samples(sc), ctx.config.max_work_samples, "this scenario", "--max-work-samples");
+    check_work_budget(server::estimate_work(sc), ctx.config.max_work_samples, "this scenario", "--max-work-samples");
     const std::string id = ctx.jobs.submit(doc, sc.time.offsets_s.size());
     // Waiting holds a handler thread, so only as many requests as the render queue may wait.
     if (wait && ctx.waiters.fetch_add(1) < std::max(1, ctx.config.render_queue)) {

@@ -2,7 +2,9 @@
 // view the light-curve pipeline renders at that epoch) or {"model", "sun_dir_body",
 // "obs_dir_body", ...} (body-frame directions). Answers JSON (per-band intensity, 1σ, and the
 // magnitude when "range_m" is given or the scenario fixes it), or the image with
-// Accept: image/png | image/x-exr.
+// Accept: image/png | image/x-exr. ?engine=pathtrace|raster picks the engine through the one
+// factory (make_render_engine); ?view=shaded|normals|parts|wire|overlay answers the raster
+// engine's debug view as PNG (as `glint render --view`, the same code: server/cli/debug_view).
 #include <Eigen/Geometry>
 
 #include <chrono>
@@ -11,9 +13,11 @@
 
 #include "dynamics/util/json_reader.hpp"
 #include "renderer/film/image_io.hpp"
+#include "renderer/integrator/make_render_engine.hpp"
 #include "renderer/integrator/render_engine.hpp"
 #include "renderer/material/material.hpp"
 #include "renderer/photometry/magnitude.hpp"
+#include "server/cli/debug_view.hpp"
 #include "server/cli/render_model.hpp"
 #include "server/pipeline/scenario_objects.hpp"
 #include "server/output/lightcurve_row.hpp"
@@ -47,6 +51,34 @@ Eigen::Vector3d direction(JsonReader& r, const std::string& key) {
   return d.normalized();
 }
 
+// ?engine= and ?view=, checked before any work (400 naming the parameter).
+struct EngineChoice {
+  std::string engine;  ///< "" = the scenario's (scenario mode) or the default
+  std::string view;    ///< "" = no debug view
+};
+
+EngineChoice engine_choice(const http::HttpRequest& req, Answer a) {
+  EngineChoice c;
+  c.engine = req.query_value("engine");
+  c.view = req.query_value("view");
+  if (!c.engine.empty()) {
+    const auto& names = render::render_engine_names();
+    if (std::find(names.begin(), names.end(), c.engine) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      throw ApiError(400, "invalid_value", "unknown engine '" + c.engine.substr(0, 40) + "'; expected one of: " + list, "engine");
+    }
+  }
+  if (!c.view.empty()) {
+    if (!c.engine.empty() && c.engine != "raster")
+      throw ApiError(400, "invalid_value", "debug views come from the raster engine (engine=raster)", "view");
+    cli::check_debug_view(c.view, "view");
+    if (a == Answer::exr) throw ApiError(400, "invalid_value", "a debug view is a PNG image (Accept: image/png)", "view");
+    c.engine = "raster";
+  }
+  return c;
+}
+
 struct Rendered {
   render::RenderSettings settings;
   render::RenderResult result;
@@ -56,11 +88,14 @@ struct Rendered {
   std::optional<double> range_m;
   std::optional<server::LightCurveRow> row;  ///< scenario mode, JSON answer
   json extra = json::object();
+  std::string engine = render::setting::engine_default;
+  std::optional<cli::DebugImage> debug;  ///< ?view=
 };
 
-Rendered render_model_view(ServiceContext& ctx, const json& body, bool with_images) {
+Rendered render_model_view(ServiceContext& ctx, const json& body, bool with_images, const EngineChoice& choice) {
   JsonReader r(body, "");
   Rendered out;
+  if (!choice.engine.empty()) out.engine = choice.engine;
   out.model = r.get_string("model");
   check_name(out.model, "/model");
   out.sun = direction(r, "sun_dir_body");
@@ -88,11 +123,11 @@ Rendered render_model_view(ServiceContext& ctx, const json& body, bool with_imag
     a->finish();
   }
   r.finish();
-  render::validate_render_settings(s);
-  const double pixels = static_cast<double>(s.resolution) * s.resolution;
-  check_work_budget(pixels * (s.target_rel_noise > 0 ? s.max_spp : s.spp), ctx.config.max_render_samples,
-                    "this render", "--max-render-samples");
-  const std::string key = nlohmann::json{{"model", out.model},
+  render::validate_engine_settings(out.engine, s);
+  check_work_budget(frame_work(s.resolution, s.target_rel_noise > 0 ? std::max(s.spp, s.max_spp) : s.spp),
+                    ctx.config.max_render_samples, "this render", "--max-render-samples");
+  const std::string key = nlohmann::json{{"engine", out.engine},
+                                         {"model", out.model},
                                          {"articulation", articulation},
                                          {"sun", {out.sun.x(), out.sun.y(), out.sun.z()}},  // Sun-tracking joints
                                          {"bands", s.bands},
@@ -111,21 +146,28 @@ Rendered render_model_view(ServiceContext& ctx, const json& body, bool with_imag
       cli::RenderModel rm = cli::load_render_model(g, out.model, articulation, out.sun);
       pv->model = std::move(rm.model);
       pv->pose = std::move(rm.pose);
+      pv->angles = std::move(rm.angles);
     } catch (const InputError& e) {  // the CLI names its flags; over HTTP the fields
       throw InputError(e.code(), e.where() == "--model" ? "/model" : e.where() == "--articulation" ? "/articulation" : e.where(),
                        e.message());
     }
     pv->materials = render::MaterialLibrary::load_directory(ctx.config.assets_dir + "/materials");
-    pv->engine = render::make_path_tracer(pv->model, pv->materials, s);
+    pv->engine = render::make_render_engine(out.engine, pv->model, pv->materials, s);
     return std::shared_ptr<const PreparedView>(std::move(pv));
   });
   out.settings = s;
   render::ViewGeometry view{out.sun, out.obs, std::nullopt};
+  if (!choice.view.empty()) {
+    const double phase_deg = std::acos(std::clamp(out.sun.dot(out.obs), -1.0, 1.0)) * 180.0 / M_PI;
+    out.debug = cli::draw_debug_image(choice.view, "view", view_of->model, view_of->materials, s, view_of->pose, view,
+                                      cli::model_overlay_text(out.model, phase_deg, view_of->angles));
+    return out;
+  }
   out.result = view_of->engine->render(view_of->pose, view, {}, with_images ? &out.images : nullptr);
   return out;
 }
 
-Rendered render_scenario_view(ServiceContext& ctx, const json& body, bool with_images) {
+Rendered render_scenario_view(ServiceContext& ctx, const json& body, bool with_images, const EngineChoice& choice) {
   JsonReader r(body, "");
   const json& doc = r.raw("scenario");
   refuse_file_references(doc, "/scenario");
@@ -143,15 +185,28 @@ Rendered render_scenario_view(ServiceContext& ctx, const json& body, bool with_i
     sc.time.offsets_s.resize(1);
   }
   r.finish();
+  if (!choice.engine.empty()) {
+    try {
+      render::validate_engine_settings(choice.engine, sc.render);
+    } catch (const InputError& e) {
+      throw InputError(e.code(), "/scenario/" + e.where(), e.message());
+    }
+    sc.render.engine = choice.engine;
+  }
   server::check_scenario_references(sc, ctx.config.assets_dir);
-  check_work_budget(static_cast<double>(sc.render.resolution) * sc.render.resolution *
-                        (sc.render.target_rel_noise > 0 ? sc.render.max_spp : sc.render.spp),
-                    ctx.config.max_render_samples, "this render", "--max-render-samples");
+  check_work_budget(server::estimate_work(sc), ctx.config.max_render_samples, "this render", "--max-render-samples");
   server::Simulation sim(sc, server::SimulationOptions{ctx.config.assets_dir, 0});
   Rendered out;
+  out.engine = sc.render.engine;
   out.settings = server::render_settings(sc.render);
   out.model = sc.object.model;
   out.extra["epoch_utc"] = format_iso8601_utc(sc.time.start);
+  if (!choice.view.empty()) {
+    const server::Simulation::Frame f = sim.render_frame(0, nullptr);
+    out.debug = cli::draw_debug_image(choice.view, "view", sim.model(), sim.materials(), sc.render, f.pose,
+                                      {f.sun_dir_body, f.obs_dir_body, std::nullopt}, cli::frame_overlay_text(sc, f));
+    return out;
+  }
   if (with_images) {
     server::Simulation::Frame f = sim.render_frame(0, &out.images);
     out.result = f.result;
@@ -170,7 +225,7 @@ Rendered render_scenario_view(ServiceContext& ctx, const json& body, bool with_i
 
 json summary(ServiceContext& ctx, const Rendered& x) {
   json out = x.extra;
-  out["engine"] = "pathtrace";
+  out["engine"] = x.engine;
   out["model"] = x.model;
   out["phase_angle_deg"] = std::acos(std::clamp(x.sun.dot(x.obs), -1.0, 1.0)) * 180.0 / M_PI;
   out["sun_dir_body"] = {x.sun.x(), x.sun.y(), x.sun.z()};
@@ -232,6 +287,23 @@ http::HttpResponse image_response(ServiceContext& ctx, const Rendered& x, Answer
   return res;
 }
 
+// A debug view as PNG (the codec writes a file: encode in tmp/ and read it back).
+http::HttpResponse view_response(ServiceContext& ctx, const cli::DebugImage& img, const std::string& view) {
+  const std::string path = ctx.config.data_dir + "/tmp/view-" + new_job_id() + ".png";
+  http::HttpResponse res;
+  try {
+    render::write_png_rgb(path, img.width, img.height, img.rgb);
+    res.body = read_whole_file(path, "the encoded view");
+  } catch (...) {
+    std::filesystem::remove(path);
+    throw;
+  }
+  std::filesystem::remove(path);
+  res.content_type = "image/png";
+  res.headers.emplace_back("X-Glint-View", view);
+  return res;
+}
+
 }  // namespace
 
 void add_render_routes(Router& r, ServiceContext& ctx) {
@@ -239,11 +311,14 @@ void add_render_routes(Router& r, ServiceContext& ctx) {
     const json body = parse_body(req.body);
     if (!body.is_object()) throw ApiError(400, "invalid_type", "expected a JSON object", "");
     const Answer a = answer_of(req);
+    const EngineChoice choice = engine_choice(req, a);
     AdmissionGate::Ticket ticket = enter_gate(ctx);
     const auto t0 = std::chrono::steady_clock::now();
-    const Rendered x = body.contains("scenario") ? render_scenario_view(ctx, body, a != Answer::json)
-                                                 : render_model_view(ctx, body, a != Answer::json);
+    const bool images = a != Answer::json && choice.view.empty();
+    const Rendered x = body.contains("scenario") ? render_scenario_view(ctx, body, images, choice)
+                                                 : render_model_view(ctx, body, images, choice);
     ctx.metrics.observe_compute("render", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (x.debug) return view_response(ctx, *x.debug, choice.view);
     if (a == Answer::json) return json_response(200, summary(ctx, x));
     return image_response(ctx, x, a);
   });
