@@ -91,7 +91,12 @@ RunReport run_curve(const Simulation& sim, RowSink& sink, RunControl* control, c
 
 RunReport run_simulation(const Scenario& scenario, const std::string& assets_dir, const RunOptions& options) {
   // Epochs run in parallel on the workers, each rendering single-threaded (see run_curve).
-  Simulation sim(scenario, SimulationOptions{assets_dir, 1});
+  const Simulation sim(scenario, SimulationOptions{assets_dir, 1});
+  return run_simulation(sim, options);
+}
+
+RunReport run_simulation(const Simulation& sim, const RunOptions& options) {
+  const Scenario& scenario = sim.scenario();
 
   LightCurveWriterOptions wopt;
   wopt.out_dir = options.out_dir;

@@ -38,5 +38,8 @@ RunReport run_curve(const Simulation& sim, RowSink& sink, RunControl* control, c
 /// The scenario into options.out_dir; throws RunCancelled if options.control was cancelled
 /// (no final file is written then).
 RunReport run_simulation(const Scenario& scenario, const std::string& assets_dir, const RunOptions& options);
+/// The same over a Simulation already built (e.g. on ObjectAssets a front end built while it
+/// checked the scenario's references: the service keeps them from submission to run).
+RunReport run_simulation(const Simulation& simulation, const RunOptions& options);
 
 }  // namespace glint::server

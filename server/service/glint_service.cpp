@@ -28,6 +28,7 @@ struct GlintService::Impl {
   AdmissionGate gate;
   std::atomic<int> waiters{0};
   RenderCache renders{8};
+  ObjectAssetsCache assets{4};
   ServiceContext ctx;
   Router router;
 
@@ -36,12 +37,13 @@ struct GlintService::Impl {
         store(c.data_dir + "/jobs.sqlite"),
         jobs(c, store, metrics),
         gate(std::max(1, c.render_slots), std::max(0, c.render_queue)),
-        ctx{c, store, jobs, metrics, gate, waiters, renders} {
+        ctx{c, store, jobs, metrics, gate, waiters, renders, assets} {
     add_health_routes(router, ctx);
     add_job_routes(router, ctx);
     add_render_routes(router, ctx);
     add_catalog_routes(router, ctx);
     add_table_routes(router, ctx);
+    add_survey_routes(router, ctx);
   }
 };
 

@@ -10,6 +10,7 @@
 #include "server/service/api_error.hpp"
 #include "server/service/job_runner.hpp"
 #include "server/service/request_checks.hpp"
+#include "server/survey/survey_spec.hpp"
 
 namespace glint::service {
 
@@ -37,11 +38,13 @@ JobManager::JobManager(const ServiceConfig& config, JobStore& store, Metrics& me
 JobManager::~JobManager() { shutdown(0); }
 
 std::string JobManager::result_dir(const std::string& id) const { return config_.data_dir + "/results/" + id; }
+std::string JobManager::survey_work_dir(const std::string& id) const { return config_.data_dir + "/surveys/" + id; }
 
 void JobManager::start() {
   fs::create_directories(config_.data_dir + "/results");
   fs::remove_all(config_.data_dir + "/tmp");  // partial outputs of jobs a previous process did not finish
   fs::create_directories(config_.data_dir + "/tmp");
+  fs::create_directories(config_.data_dir + "/surveys");  // not cleared: interrupted surveys resume from it
   const int requeued = store_.requeue_running();
   if (requeued > 0) log::info("serve: " + std::to_string(requeued) + " job(s) interrupted earlier are queued again");
   {
@@ -53,7 +56,8 @@ void JobManager::start() {
   sweeper_ = std::thread([this] { sweeper_loop(); });
 }
 
-std::string JobManager::submit(const nlohmann::json& doc, std::uint64_t epochs) {
+std::string JobManager::submit(const nlohmann::json& doc, std::uint64_t units, const std::string& kind,
+                               std::shared_ptr<const server::ObjectAssets> assets) {
   std::unique_lock<std::mutex> lk(mu_);
   if (stopping_) throw ApiError(503, "shutting_down", "the server is shutting down; submit again after it restarts");
   if (queue_.size() >= static_cast<std::size_t>(config_.queue))
@@ -62,10 +66,12 @@ std::string JobManager::submit(const nlohmann::json& doc, std::uint64_t epochs) 
   JobRecord j;
   j.id = new_job_id();
   j.created_s = unix_now();
-  j.epochs_total = epochs;
+  j.kind = kind;
+  j.epochs_total = units;
   j.request = doc.dump();
   store_.insert(j);
   queue_.push_back(j.id);
+  if (assets) prepared_[j.id] = std::move(assets);
   lk.unlock();
   work_cv_.notify_one();
   return j.id;
@@ -80,6 +86,7 @@ JobRecord JobManager::cancel(const std::string& id) {
   auto q = std::find(queue_.begin(), queue_.end(), id);
   if (q != queue_.end()) {
     queue_.erase(q);
+    prepared_.erase(id);
     store_.mark_final(id, JobState::cancelled, unix_now(), nullptr, 0);
     lk.unlock();
     final_cv_.notify_all();
@@ -104,11 +111,12 @@ nlohmann::json JobManager::view(const std::string& id) {
       cancelling = it->second->user_cancelled.load();
     }
   }
+  const bool survey = rec->kind == "survey";
   nlohmann::json v = {{"id", rec->id},
                       {"kind", rec->kind},
                       {"state", to_string(rec->state)},
-                      {"epochs_done", done},
-                      {"epochs_total", total},
+                      {survey ? "curves_done" : "epochs_done", done},
+                      {survey ? "curves_total" : "epochs_total", total},
                       {"progress", total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 0.0},
                       {"created_unix_s", rec->created_s},
                       {"error", rec->error}};
@@ -119,7 +127,7 @@ nlohmann::json JobManager::view(const std::string& id) {
                    ? nlohmann::json(elapsed / static_cast<double>(done) * static_cast<double>(total - done))
                    : nlohmann::json();
   if (rec->state == JobState::done) {
-    v["result"] = "/v1/lightcurves/" + id;
+    v["result"] = (survey ? "/v1/surveys/" : "/v1/lightcurves/") + id;
     v["result_bytes"] = rec->result_bytes;
   }
   return v;
@@ -155,14 +163,20 @@ void JobManager::worker_loop() {
 
 void JobManager::run_one(const std::string& id) {
   std::shared_ptr<Live> live;
+  std::shared_ptr<const server::ObjectAssets> assets;
   {
     std::lock_guard<std::mutex> lk(mu_);
     live = live_[id];
+    if (auto it = prepared_.find(id); it != prepared_.end()) {
+      assets = std::move(it->second);
+      prepared_.erase(it);
+    }
   }
   const std::string tmp = config_.data_dir + "/tmp/" + id;
   const double t0 = steady_now();
   live->started_steady_s = t0;
   JobState final_state = JobState::failed;
+  bool survey = false;
   nlohmann::json error;
   std::uint64_t bytes = 0;
   bool requeue = false;
@@ -170,12 +184,11 @@ void JobManager::run_one(const std::string& id) {
     auto rec = store_.get(id);
     if (!rec) throw InternalError("job vanished from the store");
     store_.mark_running(id, unix_now());
-    const server::Scenario sc = server::parse_scenario(nlohmann::json::parse(rec->request));
-    live->total = sc.time.offsets_s.size();
-    fs::remove_all(tmp);
+    survey = rec->kind == "survey";
+    live->total = rec->epochs_total;
+    if (!survey) fs::remove_all(tmp);
     JobRunOptions o;
     o.assets_dir = config_.assets_dir;
-    o.out_dir = tmp;
     o.threads = config_.job_threads > 0 ? config_.job_threads
                                         : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) /
                                                           std::max(1, config_.workers));
@@ -195,10 +208,18 @@ void JobManager::run_one(const std::string& id) {
       last_write->store(now);
       store_.set_progress(id, live->done.load());
     };
-    run_lightcurve_job(sc, o);
-    bytes = folder_bytes(tmp);
+    o.assets = std::move(assets);
+    const std::string out = survey ? survey_work_dir(id) : tmp;
+    o.out_dir = out;
+    if (survey) {
+      const bool resume = fs::exists(out + "/manifest.json");  // a previous process started it
+      run_survey_job(server::parse_survey(nlohmann::json::parse(rec->request), "."), resume, o);
+    } else {
+      run_lightcurve_job(server::parse_scenario(nlohmann::json::parse(rec->request)), o);
+    }
+    bytes = folder_bytes(out);
     fs::remove_all(result_dir(id));
-    fs::rename(tmp, result_dir(id));  // the whole result appears at once
+    fs::rename(out, result_dir(id));  // the whole result appears at once
     final_state = JobState::done;
   } catch (const server::RunCancelled&) {
     if (live->user_cancelled) {
@@ -217,12 +238,13 @@ void JobManager::run_one(const std::string& id) {
   }
   std::error_code ec;
   fs::remove_all(tmp, ec);
+  if (survey && !requeue) fs::remove_all(survey_work_dir(id), ec);  // kept only to resume
   const double took = steady_now() - t0;
   if (requeue) {
     store_.mark_queued(id);
   } else {
     store_.mark_final(id, final_state, unix_now(), error, bytes);
-    metrics_.observe_compute("lightcurve", took);
+    metrics_.observe_compute(survey ? "survey" : "lightcurve", took);
   }
   {
     std::lock_guard<std::mutex> lk(mu_);

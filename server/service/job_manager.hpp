@@ -1,8 +1,10 @@
 #pragma once
-// Light-curve jobs: a bounded queue in front of a fixed pool of workers, every transition
+// Light-curve and survey jobs: a bounded queue in front of a fixed pool of workers, every transition
 // recorded in the JobStore, results moved into place atomically (a job's files are written in
 // tmp/<id>/ and the folder renamed to results/<id>/ when complete), retention by age and size.
 // On start, jobs a crash left running are queued again and every queued job is resumed.
+// A survey works in surveys/<id>/ (kept across restarts, so a re-queued survey continues
+// from its finished curves) and is renamed to results/<id>/ when complete.
 #include <nlohmann/json.hpp>
 
 #include <atomic>
@@ -16,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "server/pipeline/object_assets.hpp"
 #include "server/pipeline/run_control.hpp"
 #include "server/service/job_store.hpp"
 #include "server/service/metrics.hpp"
@@ -32,8 +35,11 @@ class JobManager {
 
   /// Re-queues what a previous process left, starts the workers and the retention sweeper.
   void start();
-  /// Queues a checked scenario document; ApiError 429 (with retry_after_s()) when full.
-  std::string submit(const nlohmann::json& scenario_document, std::uint64_t epochs);
+  /// Queues a checked scenario document (`kind` "lightcurve", `units` its epochs) or survey
+  /// document ("survey", its curves); ApiError 429 (with retry_after_s()) when full. `assets`,
+  /// built while checking the scenario, are kept for the run (this process only).
+  std::string submit(const nlohmann::json& document, std::uint64_t units, const std::string& kind = "lightcurve",
+                     std::shared_ptr<const server::ObjectAssets> assets = nullptr);
   /// Cancels a queued or running job; ApiError 404 unknown, 409 already finished.
   JobRecord cancel(const std::string& id);
   /// The job's public view (state, progress, ETA, error, links); ApiError 404 if unknown.
@@ -50,6 +56,7 @@ class JobManager {
   int retry_after_s() const;
   bool accepting() const { return !stopping_.load(); }
   std::string result_dir(const std::string& id) const;
+  std::string survey_work_dir(const std::string& id) const;
 
  private:
   struct Live {
@@ -69,6 +76,7 @@ class JobManager {
   std::condition_variable work_cv_, final_cv_, sweep_cv_;
   std::deque<std::string> queue_;
   std::map<std::string, std::shared_ptr<Live>> live_;
+  std::map<std::string, std::shared_ptr<const server::ObjectAssets>> prepared_;  ///< queued jobs' assets
   std::vector<std::thread> workers_;
   std::thread sweeper_;
   std::atomic<bool> stopping_{false};

@@ -1,8 +1,10 @@
 // Light-curve jobs: POST /v1/lightcurves (a glint.scenario/1 document), GET/DELETE
 // /v1/jobs/{id}, and the results GET /v1/lightcurves/{id}[/plot.png|/frames/{frame}].
 #include <cstdio>
+#include <optional>
 #include <regex>
 
+#include "server/pipeline/object_assets.hpp"
 #include "server/scenario/scenario_check.hpp"
 #include "server/service/api_error.hpp"
 #include "server/service/request_checks.hpp"
@@ -22,7 +24,7 @@ std::string checked_id(const PathParams& p) {
 /// The job, finished successfully, or 404 / 409 saying why its results are not there.
 void require_done(ServiceContext& ctx, const std::string& id) {
   auto rec = ctx.store.get(id);
-  if (!rec) throw ApiError(404, "unknown_job", "no job with id '" + id + "'", "id");
+  if (!rec || rec->kind != "lightcurve") throw ApiError(404, "unknown_job", "no light-curve job with id '" + id + "'", "id");
   if (rec->state != JobState::done)
     throw ApiError(409, "job_not_done", std::string("the job is ") + to_string(rec->state) + "; results exist once it is done", "id");
 }
@@ -52,9 +54,18 @@ void add_job_routes(Router& r, ServiceContext& ctx) {
     const nlohmann::json doc = parse_body(req.body);
     refuse_file_references(doc);
     const server::Scenario sc = server::parse_scenario(doc);
-    server::check_scenario_references(sc, ctx.config.assets_dir);
+    // The reference checks build the object (model, materials, BVHs): kept for the run, and for
+    // the next submission of the same /object and /render.
+    std::shared_ptr<const server::ObjectAssets> assets = ctx.assets.find(sc);
+    std::optional<server::ScenarioReferences> refs;
+    if (assets) server::check_curve_references(sc, ctx.config.assets_dir);
+    else refs = server::check_scenario_references(sc, ctx.config.assets_dir);
     check_work_budget(server::estimate_work(sc), ctx.config.max_work_samples, "this scenario", "--max-work-samples");
-    const std::string id = ctx.jobs.submit(doc, sc.time.offsets_s.size());
+    if (!assets) {
+      assets = server::build_object_assets(sc, std::move(refs->object), 1);  // 1 thread, as run_simulation
+      ctx.assets.put(assets);
+    }
+    const std::string id = ctx.jobs.submit(doc, sc.time.offsets_s.size(), "lightcurve", assets);
     // Waiting holds a handler thread, so only as many requests as the render queue may wait.
     if (wait && ctx.waiters.fetch_add(1) < std::max(1, ctx.config.render_queue)) {
       ctx.jobs.wait_final(id, ctx.config.wait_s);

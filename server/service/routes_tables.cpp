@@ -1,8 +1,7 @@
 // POST /v1/geometry and /v1/attitude: the tables of `glint geometry --scenario` and
 // `glint attitude`, for a glint.scenario/1 body, as JSON (default) or CSV (?format=csv or
 // Accept: text/csv). The scenario is checked here first (precise 400s), then the CLI itself
-// computes the table in a child process. POST /v1/surveys and GET /v1/surveys/{id}: 501 until
-// `glint survey` exists.
+// computes the table in a child process.
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -67,12 +66,6 @@ http::HttpResponse run_table(ServiceContext& ctx, const http::HttpRequest& req, 
   return res;
 }
 
-http::HttpResponse not_yet(const std::string& what) {
-  return error_response(501, "not_implemented",
-                        what + " is not served yet: surveys arrive with `glint survey`; until then submit each "
-                               "scenario to POST /v1/lightcurves (the Python client's run_survey does this)");
-}
-
 }  // namespace
 
 void add_table_routes(Router& r, ServiceContext& ctx) {
@@ -81,10 +74,6 @@ void add_table_routes(Router& r, ServiceContext& ctx) {
   });
   r.add("POST", "/v1/attitude", [&ctx](const http::HttpRequest& req, const PathParams&) {
     return run_table(ctx, req, "attitude");
-  });
-  r.add("POST", "/v1/surveys", [](const http::HttpRequest&, const PathParams&) { return not_yet("POST /v1/surveys"); });
-  r.add("GET", "/v1/surveys/{id}", [](const http::HttpRequest&, const PathParams&) {
-    return not_yet("GET /v1/surveys/{id}");
   });
 }
 

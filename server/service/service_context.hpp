@@ -4,6 +4,7 @@
 #include <string>
 
 #include "server/service/admission_gate.hpp"
+#include "server/service/assets_cache.hpp"
 #include "server/service/job_manager.hpp"
 #include "server/service/job_store.hpp"
 #include "server/service/metrics.hpp"
@@ -21,6 +22,7 @@ struct ServiceContext {
   AdmissionGate& gate;
   std::atomic<int>& waiters;  ///< requests blocked in ?wait=true
   RenderCache& renders;       ///< prepared model views of POST /v1/render
+  ObjectAssetsCache& assets;  ///< object assets of recent POST /v1/lightcurves
 };
 
 /// A slot of the synchronous-work gate, or ApiError 429 (the caller adds Retry-After).
@@ -35,5 +37,6 @@ void add_job_routes(Router& r, ServiceContext& ctx);
 void add_render_routes(Router& r, ServiceContext& ctx);
 void add_catalog_routes(Router& r, ServiceContext& ctx);
 void add_table_routes(Router& r, ServiceContext& ctx);
+void add_survey_routes(Router& r, ServiceContext& ctx);
 
 }  // namespace glint::service

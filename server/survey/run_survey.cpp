@@ -29,6 +29,10 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 struct Cancelled {};
 
+bool cancel_requested(const SurveyRunOptions& o) {
+  return (o.cancel && o.cancel->load(std::memory_order_relaxed)) || (o.control && o.control->cancelled());
+}
+
 std::size_t column_of(const LightCurveLayout& layout, const std::string& name) {
   for (std::size_t i = 0; i < layout.extra_columns.size(); ++i)
     if (layout.extra_columns[i] == name) return i;
@@ -116,7 +120,7 @@ void run_curve(const SurveySpec& spec, const SurveyCurve& curve, const SurveyRun
   rows.reserve(sim.epoch_count());
   thread_local tbb::task_arena single(1);  // one render thread per curve worker
   for (std::size_t i = 0; i < sim.epoch_count(); ++i) {
-    if (o.cancel && o.cancel->load(std::memory_order_relaxed)) throw Cancelled{};
+    if (cancel_requested(o)) throw Cancelled{};
     single.execute([&] { rows.push_back(sim.compute_row(i)); });
   }
   times.render_s += since(t0);
@@ -271,7 +275,8 @@ SurveyRunReport run_survey(const SurveySpec& spec, const SurveyRunOptions& o) {
   popt.mode = o.progress;
   popt.unit = "curves";
   Progress progress("survey", todo.size(), popt);
-  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> next{0}, finished_now{0};
+  if (o.control) o.control->report(rep.resumed, mine.size());
   std::mutex mu;
   std::exception_ptr failure;
   std::atomic<bool> stop{false};
@@ -279,12 +284,13 @@ SurveyRunReport run_survey(const SurveySpec& spec, const SurveyRunOptions& o) {
   AssetCache asset_cache;
   auto work = [&](int w) {
     for (;;) {
-      if (stop.load() || (o.cancel && o.cancel->load())) return;
+      if (stop.load() || cancel_requested(o)) return;
       const std::size_t k = next.fetch_add(1);
       if (k >= todo.size()) return;
       try {
         run_curve(spec, survey_curve(spec, todo[k]), o, asset_cache, times[w]);
         progress.tick();
+        if (o.control) o.control->report(rep.resumed + finished_now.fetch_add(1) + 1, mine.size());
       } catch (const Cancelled&) {
         return;
       } catch (const InputError& e) {

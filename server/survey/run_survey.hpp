@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dynamics/core/progress.hpp"
+#include "server/pipeline/run_control.hpp"
 #include "server/survey/survey_spec.hpp"
 
 namespace glint::server {
@@ -21,6 +22,9 @@ struct SurveyRunOptions {
   std::size_t shard_index = 0, shard_count = 1;
   Progress::Mode progress = Progress::Mode::automatic;
   const std::atomic<bool>* cancel = nullptr;  ///< set (e.g. by a signal handler) to stop soon
+  /// Optional (a service job): its cancel() stops the survey as `cancel` does, and its progress
+  /// observers get (curves finished in this shard, resumed ones included, curves in the shard).
+  RunControl* control = nullptr;
 };
 
 struct SurveyRunReport {
