@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "dynamics/core/log.hpp"
 #include "server/pipeline/run_simulation.hpp"
 #include "server/survey/run_survey.hpp"
 
@@ -62,6 +63,9 @@ void run_survey_job(const server::SurveySpec& spec, bool resume, const JobRunOpt
   so.progress = Progress::Mode::quiet;
   so.control = &rc;
   const server::SurveyRunReport rep = server::run_survey(spec, so);
+  if (resume)
+    log::info("serve: survey resumed: " + std::to_string(rep.resumed) + " of " + std::to_string(rep.curves) +
+              " curves were finished before the restart, " + std::to_string(rep.computed) + " computed now");
   if (rep.cancelled || !rep.summary_written) {
     if (timed_out) throw JobTimedOut(o.timeout_s);
     throw server::RunCancelled();

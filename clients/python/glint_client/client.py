@@ -1,6 +1,7 @@
 """HTTP client: jobs, results as NumPy / pandas / astropy, renders, tables, catalogue."""
 from __future__ import annotations
 
+import os
 import sys
 import time
 from typing import Any, Dict, Optional
@@ -87,7 +88,8 @@ class GlintClient:
             j = self.job(job_id)
             if progress:
                 eta = j.get("eta_s")
-                sys.stderr.write(f"\r{j['state']:9s} {100 * j['progress']:5.1f}%  {j['epochs_done']}/{j['epochs_total']} epochs"
+                unit = "curves" if j.get("kind") == "survey" else "epochs"
+                sys.stderr.write(f"\r{j['state']:9s} {100 * j['progress']:5.1f}%  {j[unit + '_done']}/{j[unit + '_total']} {unit}"
                                  + (f"  ETA {eta:.0f} s" if eta is not None else "") + "   ")
                 sys.stderr.flush()
             if j["state"] in ("done", "failed", "cancelled"):
@@ -144,13 +146,48 @@ class GlintClient:
         self.wait(j["id"], timeout=timeout, progress=progress)
         return self.lightcurve_arrays(j["id"])
 
+    # -- survey jobs -----------------------------------------------------------------------
+    SURVEY_FILES = ("survey.csv", "survey.json", "histogram_dominant.csv", "histogram_dominant.png",
+                    "histogram_second.csv", "histogram_second.png")
+
+    def submit_survey(self, survey: dict, wait: bool = False) -> dict:
+        """Queues a glint.survey/1 document (base scenario inline); returns the job (or
+        {"job", "survey"} when wait=True finished in time). Progress counts curves."""
+        return self._json("POST", "/v1/surveys", json=survey, params={"wait": "true"} if wait else None)
+
+    def survey(self, job_id: str) -> dict:
+        """survey.json of a finished survey job."""
+        return self._json("GET", f"/v1/surveys/{job_id}")
+
+    def survey_csv(self, job_id: str) -> str:
+        return self._request("GET", f"/v1/surveys/{job_id}", params={"format": "csv"}).text
+
+    def survey_file(self, job_id: str, name: str) -> bytes:
+        """One summary file by name (SURVEY_FILES), as bytes."""
+        return self._request("GET", f"/v1/surveys/{job_id}/{name}").content
+
+    def run_survey(self, survey: dict, out_dir: Optional[str] = None, timeout: Optional[float] = None,
+                   progress: bool = False) -> dict:
+        """Submit, wait, fetch: survey.json; with out_dir, every summary file is written there too."""
+        j = self.submit_survey(survey)
+        self.wait(j["id"], timeout=timeout, progress=progress)
+        if out_dir is not None:
+            os.makedirs(out_dir, exist_ok=True)
+            for name in self.SURVEY_FILES:
+                with open(os.path.join(out_dir, name), "wb") as f:
+                    f.write(self.survey_file(j["id"], name))
+        return self.survey(j["id"])
+
     # -- synchronous -----------------------------------------------------------------------
-    def render(self, image: Optional[str] = None, **request) -> Any:
+    def render(self, image: Optional[str] = None, engine: Optional[str] = None, view: Optional[str] = None,
+               **request) -> Any:
         """POST /v1/render. request: model=, sun_dir_body=, obs_dir_body=, ... or scenario=, epoch_utc=.
-        image None: the JSON summary; "png" / "exr": the image bytes."""
+        image None: the JSON summary; "png" / "exr": the image bytes. engine: "pathtrace" | "raster";
+        view: a raster debug view ("shaded", "normals", "parts", "wire", "overlay"), answered as PNG bytes."""
         accept = {None: "application/json", "png": "image/png", "exr": "image/x-exr"}[image]
-        r = self._request("POST", "/v1/render", json=request, headers={"Accept": accept})
-        return r.json() if image is None else r.content
+        params = {k: v for k, v in (("engine", engine), ("view", view)) if v is not None}
+        r = self._request("POST", "/v1/render", json=request, headers={"Accept": accept}, params=params or None)
+        return r.content if image is not None or view is not None else r.json()
 
     def geometry(self, scenario: dict, fmt: str = "json") -> Any:
         r = self._request("POST", "/v1/geometry", json=scenario, params={"format": fmt})

@@ -126,3 +126,12 @@ def run_cli(*args, check=True):
     if check and p.returncode != 0:
         raise AssertionError(f"glint {' '.join(args)} exited {p.returncode}: {p.stderr}")
     return p
+
+
+def small_survey(curves=3, duration_s=600):
+    """tests/cli/survey/small_survey.json cut down: `curves` poles, a fraction of a second each."""
+    with open(os.path.join(GLINT_SRC, "tests", "cli", "survey", "small_survey.json")) as f:
+        s = json.load(f)
+    s["variations"] = [{"parameter": "pole", "fibonacci": {"count": curves}}]
+    s["base"]["time"]["duration_s"] = duration_s
+    return s

@@ -18,7 +18,7 @@ def document():
 
 
 def concrete(path):
-    return (path.replace("{id}", "0" * 32).replace("{name}", "goes8").replace("{frame}", "0.png"))
+    return (path.replace("{id}", "0" * 32).replace("{name}", "goes8").replace("{frame}", "0.png").replace("{file}", "survey.csv"))
 
 
 def test_document_validates_and_is_served(shared_server):
