@@ -173,6 +173,33 @@ def test_render_images_and_scenario(shared_server, client):
         assert err(r)["field"] == field
 
 
+def test_render_raster_engine_and_views(shared_server, client, tmp_path):
+    # engine=raster: the factory's raster engine, the same intensities as `glint render --engine raster`.
+    out = client.render(engine="raster", **RENDER)
+    cli = json.loads(run_cli("render", "--engine", "raster", "--model", "goes8", "--sun-dir", "1,0,0", "--obs-dir",
+                             "0.8,0.6,0", "--resolution", "64", "--spp", "16").stdout)
+    assert out["engine"] == cli["engine"] == "raster"
+    assert out["bands"]["V"]["intensity_m2"] == cli["bands"]["V"]["intensity_m2"]
+    assert out["bands"]["V"]["intensity_m2"] != client.render(**RENDER)["bands"]["V"]["intensity_m2"]  # not the path tracer
+    # A debug view: the PNG `glint render --view` writes, byte for byte (one implementation).
+    for view in ("overlay", "normals"):
+        png = client.render(view=view, **RENDER)
+        run_cli("render", "--model", "goes8", "--sun-dir", "1,0,0", "--obs-dir", "0.8,0.6,0", "--resolution", "64",
+                "--spp", "16", "--view", view, "--out", str(tmp_path / f"{view}.png"))
+        assert png == (tmp_path / f"{view}.png").read_bytes(), view
+    s = small_scenario()
+    assert client.render(view="parts", scenario=s).startswith(PNG)
+    assert client.render(engine="raster", scenario=s)["engine"] == "raster"
+    url = shared_server.url + "/v1/render"
+    for params, field in (({"view": "bogus"}, "view"), ({"engine": "bogus"}, "engine"),
+                          ({"engine": "pathtrace", "view": "wire"}, "view")):
+        r = requests.post(url, json=RENDER, params=params)
+        assert r.status_code == 400 and err(r)["field"] == field, params
+        assert params[field] in err(r)["message"] or field == "view"
+    r = requests.post(url, json=RENDER, params={"view": "wire"}, headers={"Accept": "image/x-exr"})
+    assert r.status_code == 400 and err(r)["field"] == "view"
+
+
 def test_tables_match_cli(client, tmp_path):
     s = small_scenario()
     p = tmp_path / "s.json"
@@ -200,12 +227,6 @@ def test_catalogue(shared_server, client):
     assert set(client.bands()) >= {"V", "R", "B"}
     with open(os.path.join(ASSETS, "sites.json")) as f:
         assert client.sites() == json.load(f)
-
-
-def test_surveys_not_yet(shared_server):
-    for method, path in (("POST", "/v1/surveys"), ("GET", "/v1/surveys/abc")):
-        r = requests.request(method, shared_server.url + path, json={})
-        assert r.status_code == 501 and err(r)["code"] == "not_implemented"
 
 
 def test_unknown_route_and_method(shared_server):
