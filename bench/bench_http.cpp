@@ -201,30 +201,55 @@ int main() {
   std::printf("  throughput at concurrency 8: HTTP %.1f%% of direct\n", 100.0 * h8.rps / b8.rps);
   std::printf("  resident memory: %.0f MiB at start, %.0f MiB peak under load\n", rss0 / 1024.0, peak.load() / 1024.0);
 
-  // A ~1-second light-curve job: the demo shortened; direct run_simulation vs POST ?wait=true.
+  // A ~1-second light-curve job: the demo shortened; run_simulation called directly (it loads
+  // the model and builds the BVHs) vs POST ?wait=true, twice: with --asset-cache 0 (submission
+  // loads the model once while checking it, the run reuses what it built) and with the default
+  // cache (a repeated model is not loaded again). Interleaved; medians of the repetitions.
   nlohmann::json scen = nlohmann::json::parse(std::ifstream(assets + "/scenarios/demo.json"));
   scen["time"] = {{"start_utc", "2005-04-20T05:00:00Z"}, {"duration_s", 300}, {"cadence_s", 5}};
   const server::Scenario sc = server::parse_scenario(scen);
-  std::vector<double> direct, via;
-  for (int rep = 0; rep < 5; ++rep) {
+  service::ServiceConfig cold_cfg = cfg;
+  cold_cfg.data_dir = (data / "cold").string();
+  cold_cfg.asset_cache = 0;
+  cold_cfg.port = port + 1;
+  service::GlintService cold_svc(cold_cfg);
+  cold_svc.start();
+  http::HttpServerOptions cold_ho = ho;
+  cold_ho.port = cold_cfg.port;
+  http::HttpServer cold_server(cold_ho, [&cold_svc](const http::HttpRequest& r) { return cold_svc.handle(r); });
+  cold_server.start();
+  const int reps = 7;
+  std::vector<double> direct, via_cold, via_warm;
+  auto job_over_http = [&](int p, std::vector<double>& into) {
+    const auto t = Clock::now();
+    std::string body;
+    const int st = http_post(p, "/v1/lightcurves?wait=true", scen.dump(), &body);
+    into.push_back(ms_since(t) / 1000.0);
+    if (st != 200) std::printf("  job answered %d: %s\n", st, body.substr(0, 300).c_str());
+  };
+  for (int rep = 0; rep < reps; ++rep) {
     server::RunOptions ro;
     ro.out_dir = (data / "direct").string();
     ro.progress = Progress::Mode::quiet;
     ro.threads = static_cast<int>(std::thread::hardware_concurrency());
-    auto t = Clock::now();
+    const auto t = Clock::now();
     server::run_simulation(sc, assets, ro);
     direct.push_back(ms_since(t) / 1000.0);
-    t = Clock::now();
-    std::string body;
-    const int st = http_post(port, "/v1/lightcurves?wait=true", scen.dump(), &body);
-    via.push_back(ms_since(t) / 1000.0);
-    if (st != 200) std::printf("  job answered %d: %s\n", st, body.substr(0, 300).c_str());
+    job_over_http(cold_cfg.port, via_cold);
+    job_over_http(port, via_warm);
   }
-  std::sort(direct.begin(), direct.end());
-  std::sort(via.begin(), via.end());
-  std::printf("light-curve job (demo, 61 epochs), median of 5 interleaved: run_simulation %.3f s, HTTP ?wait=true "
-              "%.3f s -> overhead %+.1f%% (goal <= 5%%)\n",
-              direct[2], via[2], 100.0 * (via[2] - direct[2]) / direct[2]);
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  const double d = median(direct), c = median(via_cold), w = median(via_warm);
+  std::printf("light-curve job (demo, 61 epochs), medians of %d interleaved runs:\n", reps);
+  std::printf("  run_simulation directly          %.3f s\n", d);
+  std::printf("  HTTP ?wait=true, --asset-cache 0 %.3f s   ratio %.3f  (overhead %+.1f%%, goal <= 5%%)\n", c, c / d,
+              100.0 * (c - d) / d);
+  std::printf("  HTTP ?wait=true, asset cache on  %.3f s   ratio %.3f  (overhead %+.1f%%)\n", w, w / d, 100.0 * (w - d) / d);
+  cold_server.stop();
+  cold_svc.shutdown(0);
   server.stop();
   svc.shutdown(0);
   std::filesystem::remove_all(data);

@@ -79,6 +79,7 @@ Command add_serve_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--queue", c.queue, "Queued jobs before POST answers 429")->envname("GLINT_QUEUE")->check(CLI::Range(0, 100000))->capture_default_str();
   cmd->add_option("--render-slots", c.render_slots, "Synchronous renders and tables at once")->envname("GLINT_RENDER_SLOTS")->check(CLI::Range(1, 256))->capture_default_str();
   cmd->add_option("--render-queue", c.render_queue, "Synchronous requests waiting before 429")->envname("GLINT_RENDER_QUEUE")->check(CLI::Range(0, 1024))->capture_default_str();
+  cmd->add_option("--asset-cache", c.asset_cache, "Object assets (model + BVHs) of recent jobs kept for the next (0: none)")->envname("GLINT_ASSET_CACHE")->check(CLI::Range(0, 1024))->capture_default_str();
   cmd->add_option("--max-body-bytes", c.max_body_bytes, "Largest request body (413 beyond)")->envname("GLINT_MAX_BODY_BYTES")->check(CLI::Range(1024.0, 1e9))->capture_default_str();
   cmd->add_option("--max-work-samples", c.max_work_samples, "Per light-curve budget: epochs x pixels x spp x sub-samples (422 beyond)")->envname("GLINT_MAX_WORK_SAMPLES")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--max-render-samples", c.max_render_samples, "Per render budget: pixels x spp (422 beyond)")->envname("GLINT_MAX_RENDER_SAMPLES")->check(CLI::PositiveNumber)->capture_default_str();

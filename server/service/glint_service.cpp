@@ -28,7 +28,7 @@ struct GlintService::Impl {
   AdmissionGate gate;
   std::atomic<int> waiters{0};
   RenderCache renders{8};
-  ObjectAssetsCache assets{4};
+  ObjectAssetsCache assets;
   ServiceContext ctx;
   Router router;
 
@@ -37,6 +37,7 @@ struct GlintService::Impl {
         store(c.data_dir + "/jobs.sqlite"),
         jobs(c, store, metrics),
         gate(std::max(1, c.render_slots), std::max(0, c.render_queue)),
+        assets(static_cast<std::size_t>(std::max(0, c.asset_cache))),
         ctx{c, store, jobs, metrics, gate, waiters, renders, assets} {
     add_health_routes(router, ctx);
     add_job_routes(router, ctx);

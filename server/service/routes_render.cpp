@@ -309,7 +309,7 @@ http::HttpResponse view_response(ServiceContext& ctx, const cli::DebugImage& img
 void add_render_routes(Router& r, ServiceContext& ctx) {
   r.add("POST", "/v1/render", [&ctx](const http::HttpRequest& req, const PathParams&) {
     const json body = parse_body(req.body);
-    if (!body.is_object()) throw ApiError(400, "invalid_type", "expected a JSON object", "");
+    if (!body.is_object()) throw ApiError(400, "wrong_type", "expected a JSON object", "");
     const Answer a = answer_of(req);
     const EngineChoice choice = engine_choice(req, a);
     AdmissionGate::Ticket ticket = enter_gate(ctx);

@@ -23,7 +23,7 @@ using nlohmann::json;
 // or a key naming a file anywhere), the survey itself, every curve's scenario, the references
 // of every distinct object (and of every curve's orbit and site), and the summed work budget.
 server::SurveySpec checked_survey(ServiceContext& ctx, const json& doc) {
-  if (!doc.is_object()) throw ApiError(400, "invalid_type", "expected a glint.survey/1 object", "");
+  if (!doc.is_object()) throw ApiError(400, "wrong_type", "expected a glint.survey/1 object", "");
   if (doc.contains("base") && doc["base"].is_string())
     throw ApiError(400, "file_reference_refused",
                    "names a file on the server; over HTTP a survey must carry its base scenario inline (use the "

@@ -11,6 +11,7 @@ nlohmann::json ServiceConfig::describe() const {
           {"job_threads", job_threads},
           {"queue", queue},
           {"render_slots", render_slots},
+          {"asset_cache", asset_cache},
           {"render_queue", render_queue},
           {"max_body_bytes", max_body_bytes},
           {"max_work_samples", max_work_samples},

@@ -19,6 +19,7 @@ struct ServiceConfig {
   int queue = 16;                     ///< queued jobs beyond which POST answers 429
   int render_slots = 2;               ///< synchronous renders/tables computed at once
   int render_queue = 16;              ///< synchronous requests waiting for a slot beyond which 429
+  int asset_cache = 4;                ///< object assets (model + BVHs) of recent submissions kept for reuse
   std::size_t max_body_bytes = 4u << 20;
   double max_work_samples = 2e10;     ///< per-request budget: epochs × pixels × samples per pixel × sub-samples
   double max_render_samples = 1e8;    ///< per-request budget of POST /v1/render: pixels × samples

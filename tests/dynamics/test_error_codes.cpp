@@ -61,9 +61,19 @@ TEST_CASE("error codes: names are unique snake_case and round-trip", "[errors]")
   CHECK(std::string(InputError(ErrorCode::out_of_range, "/x", "m").what()) == "/x: m");
 }
 
-TEST_CASE("error codes: docs/errors.md lists exactly the codes of the table", "[errors]") {
+/// docs/errors.md split at its "## HTTP service only" section: the ErrorCode part and the HTTP part.
+std::pair<std::string, std::string> errors_doc_parts() {
   const std::string doc = slurp(kRoot / "docs" / "errors.md");
   REQUIRE_FALSE(doc.empty());
+  const auto start = doc.find("\n## HTTP service only");
+  REQUIRE(start != std::string::npos);
+  const auto end = doc.find("\n## ", start + 1);
+  return {doc.substr(0, start) + (end == std::string::npos ? "" : doc.substr(end)),
+          doc.substr(start, end == std::string::npos ? std::string::npos : end - start)};
+}
+
+TEST_CASE("error codes: docs/errors.md lists exactly the codes of the table", "[errors]") {
+  const std::string doc = errors_doc_parts().first;
   std::set<std::string> documented;
   const std::regex row(R"(\n\| `([a-z0-9_]+)` \|)");
   for (std::sregex_iterator it(doc.begin(), doc.end(), row), end; it != end; ++it) documented.insert((*it)[1]);
@@ -75,6 +85,36 @@ TEST_CASE("error codes: docs/errors.md lists exactly the codes of the table", "[
   for (const auto& n : documented) {
     INFO("documented but not in kErrorCodes: " << n);
     CHECK(table.count(n) == 1);
+  }
+}
+
+// The service's own codes: the string literals its sources pass to ApiError(status, "code", ...),
+// error_response(status, "code", ...) and error_body("code", ...) that are not ErrorCode names.
+TEST_CASE("error codes: docs/errors.md lists exactly the HTTP service's own codes", "[errors]") {
+  const auto table = table_names();
+  std::set<std::string> documented;
+  const std::string http = errors_doc_parts().second;
+  const std::regex row(R"(\n\| `([a-z0-9_]+)` \| [0-9])");
+  for (std::sregex_iterator it(http.begin(), http.end(), row), end; it != end; ++it) documented.insert((*it)[1]);
+  REQUIRE(documented.size() > 10);
+  std::set<std::string> used;
+  const std::regex call(R"((?:ApiError\(\s*[0-9]+,\s*|error_response\(\s*[0-9]+,\s*|error_body\(\s*)"([a-z0-9_]+)")");
+  for (const char* dir : {"server/service", "server/http"})
+    for (const auto& f : fs::recursive_directory_iterator(kRoot / dir)) {
+      if (!f.is_regular_file()) continue;
+      const std::string text = slurp(f.path());
+      for (std::sregex_iterator it(text.begin(), text.end(), call), end; it != end; ++it)
+        if (!table.count((*it)[1])) used.insert((*it)[1]);
+    }
+  REQUIRE(used.size() > 10);  // the scan found the service's throw sites
+  for (const auto& n : used) {
+    INFO("HTTP code used by the service but not in docs/errors.md's HTTP table: " << n);
+    CHECK(documented.count(n) == 1);
+  }
+  for (const auto& n : documented) {
+    INFO("documented as HTTP-only but not given by the service, or an ErrorCode: " << n);
+    CHECK(used.count(n) == 1);
+    CHECK(table.count(n) == 0);
   }
 }
 
