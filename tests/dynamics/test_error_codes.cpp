@@ -98,7 +98,7 @@ TEST_CASE("error codes: docs/errors.md lists exactly the HTTP service's own code
   for (std::sregex_iterator it(http.begin(), http.end(), row), end; it != end; ++it) documented.insert((*it)[1]);
   REQUIRE(documented.size() > 10);
   std::set<std::string> used;
-  const std::regex call(R"((?:ApiError\(\s*[0-9]+,\s*|error_response\(\s*[0-9]+,\s*|error_body\(\s*)"([a-z0-9_]+)")");
+  const std::regex call(R"re((?:ApiError\(\s*[0-9]+,\s*|error_response\(\s*[0-9]+,\s*|error_body\(\s*)"([a-z0-9_]+)")re");
   for (const char* dir : {"server/service", "server/http"})
     for (const auto& f : fs::recursive_directory_iterator(kRoot / dir)) {
       if (!f.is_regular_file()) continue;

@@ -33,7 +33,7 @@ TEST_CASE("service routes are exactly the OpenAPI paths", "[service][openapi]") 
   }
   std::filesystem::remove_all(cfg.data_dir);
   CHECK(served == documented);
-  CHECK(served.size() == 20);  // catches a route lost from both
+  CHECK(served.size() == 21);  // catches a route lost from both
 }
 
 TEST_CASE("constant-time token comparison", "[service][security]") {
