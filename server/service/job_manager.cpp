@@ -88,6 +88,8 @@ JobRecord JobManager::cancel(const std::string& id) {
     queue_.erase(q);
     prepared_.erase(id);
     store_.mark_final(id, JobState::cancelled, unix_now(), nullptr, 0);
+    std::error_code ec;
+    fs::remove_all(survey_work_dir(id), ec);  // a re-queued survey's finished curves, kept to resume
     lk.unlock();
     final_cv_.notify_all();
   } else if (auto it = live_.find(id); it != live_.end()) {

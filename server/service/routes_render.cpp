@@ -79,6 +79,16 @@ EngineChoice engine_choice(const http::HttpRequest& req, Answer a) {
   return c;
 }
 
+// The engine's settings check, its errors named as the request names them: the ?engine=
+// parameter, or the settings key under `prefix` ("/" for a model body, "/scenario/render/").
+void validate_engine(const std::string& engine, const render::RenderSettings& s, const std::string& prefix) {
+  try {
+    render::validate_engine_settings(engine, s);
+  } catch (const InputError& e) {
+    throw InputError(e.code(), e.where() == "render.engine" ? "engine" : prefix + e.where(), e.message());
+  }
+}
+
 struct Rendered {
   render::RenderSettings settings;
   render::RenderResult result;
@@ -123,7 +133,7 @@ Rendered render_model_view(ServiceContext& ctx, const json& body, bool with_imag
     a->finish();
   }
   r.finish();
-  render::validate_engine_settings(out.engine, s);
+  validate_engine(out.engine, s, "/");
   check_work_budget(frame_work(s.resolution, s.target_rel_noise > 0 ? std::max(s.spp, s.max_spp) : s.spp),
                     ctx.config.max_render_samples, "this render", "--max-render-samples");
   const std::string key = nlohmann::json{{"engine", out.engine},
@@ -186,11 +196,7 @@ Rendered render_scenario_view(ServiceContext& ctx, const json& body, bool with_i
   }
   r.finish();
   if (!choice.engine.empty()) {
-    try {
-      render::validate_engine_settings(choice.engine, sc.render);
-    } catch (const InputError& e) {
-      throw InputError(e.code(), "/scenario/" + e.where(), e.message());
-    }
+    validate_engine(choice.engine, sc.render, "/scenario/render/");
     sc.render.engine = choice.engine;
   }
   server::check_scenario_references(sc, ctx.config.assets_dir);

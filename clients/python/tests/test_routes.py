@@ -198,6 +198,11 @@ def test_render_raster_engine_and_views(shared_server, client, tmp_path):
         assert params[field] in err(r)["message"] or field == "view"
     r = requests.post(url, json=RENDER, params={"view": "wire"}, headers={"Accept": "image/x-exr"})
     assert r.status_code == 400 and err(r)["field"] == "view"
+    # The engine's own settings check names the scenario's key (the raster engine has no Earthshine).
+    lit = small_scenario()
+    lit["render"]["earthshine"] = True
+    r = requests.post(url, json={"scenario": lit}, params={"engine": "raster"})
+    assert r.status_code == 400 and err(r)["field"] == "/scenario/render/earthshine"
 
 
 def test_tables_match_cli(client, tmp_path):
