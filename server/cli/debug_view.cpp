@@ -7,7 +7,7 @@
 #include "dynamics/time/epoch.hpp"
 #include "renderer/model/mass_properties.hpp"
 #if GLINT_HAVE_RASTER
-#include "renderer/raster/raster_engine.hpp"
+#include "renderer/raster/raster_module.hpp"
 #endif
 
 namespace glint::cli {
@@ -29,7 +29,7 @@ OverlayText frame_overlay_text(const server::Scenario& sc, const server::Simulat
   OverlayText t;
   t.lines = {sc.object.model + "  " + format_iso8601_utc(sc.time.start),
              "phase " + fixed(f.phase_angle_deg, 2) + " deg, range " + fixed(f.range_m / 1e3, 1) + " km",
-             "attitude " + sc.attitude.model};
+             "attitude " + std::string(to_string(sc.attitude.model))};
   t.angles = f.angles;
   t.omega_body_radps = f.omega_body_radps;
   return t;
@@ -75,7 +75,8 @@ DebugImage draw_debug_image(const std::string& view_name, const std::string& fie
   const DebugView kind = parse_debug_view(view_name, field);
   RenderSettings rs = s;
   rs.earthshine = false;  // the raster engine draws direct sunlight only
-  const auto engine = make_raster_engine(model, materials, rs);
+  const RasterModule& raster = raster_module();  // loads glint_raster.so
+  const auto engine = raster.make_engine(model, materials, rs);
   DebugImage out;
   out.raster = engine->render(pose, view, 0, nullptr);
   OverlayInfo info;
@@ -95,7 +96,7 @@ DebugImage draw_debug_image(const std::string& view_name, const std::string& fie
     }
   }
   const auto t0 = std::chrono::steady_clock::now();
-  RgbImage img = engine->draw_view(kind, pose, view, info);
+  RgbImage img = raster.draw_view(*engine, kind, pose, view, info);
   out.view_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.width = img.width;
   out.height = img.height;
