@@ -104,13 +104,17 @@ nlohmann::json JobManager::view(const std::string& id) {
   if (!rec) throw ApiError(404, "unknown_job", "no job with id '" + id + "'", "id");
   std::uint64_t done = rec->epochs_done, total = rec->epochs_total;
   double elapsed = 0;
+  std::uint64_t baseline = 0;
   bool cancelling = false;
   {
     std::lock_guard<std::mutex> lk(mu_);
     if (auto it = live_.find(id); it != live_.end() && rec->state == JobState::running) {
-      done = it->second->done.load();
-      elapsed = steady_now() - it->second->started_steady_s;
-      cancelling = it->second->user_cancelled.load();
+      const Live& l = *it->second;
+      done = l.done.load();
+      const bool b = l.baseline_set.load();
+      baseline = b ? std::min(l.baseline_done.load(), done) : 0;
+      elapsed = steady_now() - (b ? l.baseline_steady_s.load() : l.started_steady_s);
+      cancelling = l.user_cancelled.load();
     }
   }
   const bool survey = rec->kind == "survey";
@@ -125,8 +129,8 @@ nlohmann::json JobManager::view(const std::string& id) {
   if (cancelling) v["cancel_requested"] = true;
   if (rec->started_s > 0) v["started_unix_s"] = rec->started_s;
   if (rec->finished_s > 0) v["finished_unix_s"] = rec->finished_s;
-  v["eta_s"] = (rec->state == JobState::running && done > 0)
-                   ? nlohmann::json(elapsed / static_cast<double>(done) * static_cast<double>(total - done))
+  v["eta_s"] = (rec->state == JobState::running && done > baseline)
+                   ? nlohmann::json(elapsed / static_cast<double>(done - baseline) * static_cast<double>(total - done))
                    : nlohmann::json();
   if (rec->state == JobState::done) {
     v["result"] = (survey ? "/v1/surveys/" : "/v1/lightcurves/") + id;
@@ -198,7 +202,13 @@ void JobManager::run_one(const std::string& id) {
     o.control = &live->control;
     auto last_write = std::make_shared<std::atomic<double>>(t0);
     auto write_mu = std::make_shared<std::mutex>();
-    o.progress = [this, id, live, last_write, write_mu](std::uint64_t done, std::uint64_t) {
+    o.progress = [this, id, live, last_write, write_mu, survey](std::uint64_t done, std::uint64_t) {
+      // run_survey's first report is the curves resumed from an earlier run (docs/surveys.md).
+      if (survey && !live->baseline_set.load()) {
+        live->baseline_done = done;
+        live->baseline_steady_s = steady_now();
+        live->baseline_set = true;
+      }
       std::uint64_t prev = live->done.load();
       while (prev < done && !live->done.compare_exchange_weak(prev, done)) {
       }

@@ -64,6 +64,11 @@ class JobManager {
     std::atomic<bool> user_cancelled{false};
     std::atomic<std::uint64_t> done{0}, total{0};
     double started_steady_s = 0;
+    /// The rate behind the ETA counts only what this run computes: a resumed survey first
+    /// reports the curves it found finished, and those are its baseline.
+    std::atomic<std::uint64_t> baseline_done{0};
+    std::atomic<double> baseline_steady_s{0};
+    std::atomic<bool> baseline_set{false};
   };
   void worker_loop();
   void run_one(const std::string& id);
