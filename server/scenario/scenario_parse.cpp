@@ -201,7 +201,7 @@ double real_setting(JsonReader& r, const render::SettingSpec<double>& spec) {
 }
 
 // Names, defaults and ranges come from the renderer's table (render_settings.hpp); the
-// engine-specific rules (even spp, max_spp >= spp) are checked by validate_engine_settings
+// engine-specific rules (e.g. max_spp >= spp) are checked by validate_engine_settings
 // in scenario_check, which names the same keys.
 RenderSpec parse_render(JsonReader r) {
   namespace set = render::setting;
