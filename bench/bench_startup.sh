@@ -2,7 +2,8 @@
 # Start-up time of the glint binary: `glint --version` N times (default 50), prints the median
 # and the spread in ms, the same for /bin/true (the floor of this way of measuring: a Python
 # subprocess start), and the number of shared libraries each loads. The two are interleaved
-# run by run so machine load affects both alike.
+# run by run so machine load affects both alike; the CPU time the child used (user + system,
+# from getrusage) is printed too: on a loaded machine it moves far less than the wall time.
 #   bench/bench_startup.sh [path/to/glint] [runs]
 set -euo pipefail
 bin=${1:-build/bin/glint}
@@ -10,20 +11,25 @@ runs=${2:-50}
 [ -x "$bin" ] || { echo "no executable $bin (build the glint target first)"; exit 1; }
 "$bin" --version >/dev/null  # warm the page cache
 python3 - "$bin" "$runs" <<'PY'
-import statistics, subprocess, sys, time
+import resource, statistics, subprocess, sys, time
 binary, runs = sys.argv[1], int(sys.argv[2])
 cmds = {"glint --version": [binary, "--version"], "/bin/true (floor)": ["/bin/true"]}
 ms = {k: [] for k in cmds}
+cpu = {k: [] for k in cmds}
+def child_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
 for _ in range(runs):
     for k, c in cmds.items():
-        t0 = time.perf_counter()
+        c0, t0 = child_cpu(), time.perf_counter()
         subprocess.run(c, stdout=subprocess.DEVNULL, check=True)
         ms[k].append((time.perf_counter() - t0) * 1e3)
+        cpu[k].append((child_cpu() - c0) * 1e3)
 for k, v in ms.items():
     v.sort()
     q = lambda p: v[min(len(v) - 1, int(p * len(v)))]
     print(f"{k}: median {statistics.median(v):.1f} ms over {runs} runs "
-          f"(10% {q(0.1):.1f}, 90% {q(0.9):.1f}, min {v[0]:.1f})")
+          f"(10% {q(0.1):.1f}, 90% {q(0.9):.1f}, min {v[0]:.1f}); CPU median {statistics.median(cpu[k]):.1f} ms")
 PY
 # Libraries the dynamic loader maps (LD_TRACE: no code runs), minus the vDSO.
 n=$(LD_TRACE_LOADED_OBJECTS=1 "$bin" | grep -vc 'linux-vdso')

@@ -129,13 +129,6 @@ void parse_integrator(JsonReader& i, IntegratorConfig& c) {
 
 }  // namespace
 
-const std::vector<std::string>& attitude_model_names() {
-  static const std::vector<std::string> names{"torque_free", "perturbed", "tabulated", "pointing"};
-  return names;
-}
-
-std::string_view to_string(AttitudeModel model) { return attitude_model_names()[static_cast<std::size_t>(model)]; }
-
 const std::vector<std::string>& gravity_gradient_model_names() {
   static const std::vector<std::string> names{"point_mass", "geopotential"};
   return names;

@@ -36,9 +36,13 @@ struct InitialAttitude {
 
 /// The attitude models (scenario "attitude.model"), parsed once into this enum.
 enum class AttitudeModel { torque_free, perturbed, tabulated, pointing };
-/// "torque_free", "perturbed", "tabulated", "pointing": the names in enumerator order.
-const std::vector<std::string>& attitude_model_names();
-std::string_view to_string(AttitudeModel model);
+/// "torque_free", "perturbed", "tabulated", "pointing": the names in enumerator order. Inline:
+/// the scenario parser uses them without linking the attitude layer (the fuzz targets).
+inline const std::vector<std::string>& attitude_model_names() {
+  static const std::vector<std::string> names{"torque_free", "perturbed", "tabulated", "pointing"};
+  return names;
+}
+inline std::string_view to_string(AttitudeModel model) { return attitude_model_names()[static_cast<std::size_t>(model)]; }
 
 /// The gravity-gradient torque model; none when the section is absent.
 enum class GravityGradientModel { none, point_mass, geopotential };

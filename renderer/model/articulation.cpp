@@ -9,13 +9,6 @@
 
 namespace glint::render {
 
-const std::vector<std::string>& articulation_law_names() {
-  static const std::vector<std::string> names{"fixed", "sun_tracking", "table"};
-  return names;
-}
-
-std::string_view to_string(ArticulationLaw law) { return articulation_law_names()[static_cast<std::size_t>(law)]; }
-
 namespace {
 
 constexpr double kDeg = kPi / 180.0;

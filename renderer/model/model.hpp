@@ -33,9 +33,13 @@ enum class ArticulationLaw {
   table,         ///< linear interpolation in (table_time_s, table_rad)
 };
 /// "fixed", "sun_tracking", "table": the names of ArticulationLaw in enumerator order (model
-/// files, scenarios, `glint models`).
-const std::vector<std::string>& articulation_law_names();
-std::string_view to_string(ArticulationLaw law);
+/// files, scenarios, `glint models`). Inline: the scenario parser uses them without linking the
+/// renderer (the fuzz targets).
+inline const std::vector<std::string>& articulation_law_names() {
+  static const std::vector<std::string> names{"fixed", "sun_tracking", "table"};
+  return names;
+}
+inline std::string_view to_string(ArticulationLaw law) { return articulation_law_names()[static_cast<std::size_t>(law)]; }
 
 struct Joint {
   std::string name;
