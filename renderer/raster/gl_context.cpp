@@ -4,7 +4,10 @@
 #include <GL/osmesa.h>
 #include <GL/glcorearb.h>
 
+#include <atomic>
 #include <cstdio>
+#include <cstdlib>
+#include <mutex>
 
 #include "dynamics/core/error.hpp"
 
@@ -12,7 +15,16 @@ namespace glint::render::gl {
 
 namespace {
 
+// Set once exit() has begun. Worker threads of a thread pool (TBB's) may be joined only while
+// the shared libraries are finalised, after Mesa's own clean-up: their contexts are then left
+// to the ending process instead of calling into a finalised libOSMesa (a crash at exit).
+std::atomic<bool> g_exiting{false};
+
+void note_exit() { g_exiting = true; }
+
 std::unique_ptr<ThreadContext> create_context() {
+  static std::once_flag once;
+  std::call_once(once, [] { std::atexit(note_exit); });
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                          OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                          OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
@@ -40,7 +52,7 @@ std::unique_ptr<ThreadContext> create_context() {
 }  // namespace
 
 ThreadContext::~ThreadContext() {
-  if (!osmesa) return;
+  if (!osmesa || g_exiting) return;
   auto* ctx = static_cast<OSMesaContext>(osmesa);
   if (OSMesaMakeCurrent(ctx, dummy.data(), GL_UNSIGNED_BYTE, 1, 1)) {
     for (auto& m : meshes) {

@@ -3,6 +3,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -10,6 +12,7 @@
 #include "dynamics/core/error.hpp"
 #include "renderer/material/frame.hpp"
 #include "renderer/raster/rasterize.hpp"
+#include "renderer/raster/sun_disk.hpp"
 #include "renderer/raster/view_image.hpp"
 
 namespace glint::render {
@@ -32,6 +35,8 @@ struct RasterEngine::Impl {
   struct MaterialInstance {
     std::unique_ptr<BxDF> bxdf;
     std::optional<MacroRoughness> roughness;
+    int disk_rule = 0;      ///< index into the frame's Sun-disk rules (sun_disk.hpp: points this lobe needs)
+    double disk_cos_cut = 1.0;  ///< the rule is used where cos(Sun centre, mirror of the view) > this
   };
   Model model;
   raster::MeshData mesh;
@@ -39,6 +44,7 @@ struct RasterEngine::Impl {
   std::vector<std::vector<Eigen::Vector3f>> tri_normal;     // [part][triangle] unit geometric normal, part frame
   std::vector<std::vector<ShadingFrame>> facet_frames;      // [part][triangle] wrinkle frame of the flat facet
   int n_bands = 0;
+  std::vector<int> disk_sizes;  ///< the distinct Sun-disk rule sizes the materials use
 
   /// Everything a frame needs per output pixel; `sub` samples per pixel side.
   struct Frame {
@@ -67,6 +73,11 @@ RasterEngine::RasterEngine(const Model& model, const MaterialLibrary& library, c
   for (size_t i = 0; i < model.materials.size(); ++i) {
     const Material& mat = library.get(model.materials[i], "model '" + model.name + "' material " + std::to_string(i));
     m.materials.push_back({mat.make_bxdf(bands), mat.roughness});
+    const raster::DiskRuleChoice disk = raster::disk_rule_for(*m.materials.back().bxdf, m.n_bands);
+    auto it = std::find(m.disk_sizes.begin(), m.disk_sizes.end(), disk.points);
+    if (it == m.disk_sizes.end()) it = m.disk_sizes.insert(m.disk_sizes.end(), disk.points);
+    m.materials.back().disk_rule = static_cast<int>(it - m.disk_sizes.begin());
+    m.materials.back().disk_cos_cut = disk.points == 1 ? 2.0 : std::cos(disk.cut_rad);
   }
   for (const Part& part : model.parts) {
     m.tri_normal.emplace_back();
@@ -148,6 +159,9 @@ RasterEngine::Impl::Frame RasterEngine::Impl::shade(const Pose& pose, const Vec3
     return v;
   };
 
+  std::vector<raster::SunDiskRule> disk_rules;
+  for (int points : disk_sizes) disk_rules.push_back(raster::sun_disk_rule(sun, points));
+
   tbb::parallel_for(tbb::blocked_range<int>(0, f.sub.height), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y != rows.end(); ++y)
       for (int x = 0; x < f.sub.width; ++x) {
@@ -189,9 +203,25 @@ RasterEngine::Impl::Frame RasterEngine::Impl::shade(const Pose& pose, const Vec3
         const double vis = visibility(p + ng * normal_offset + sun * sun_offset);
         f.lit[i] = static_cast<float>(vis);
         if (vis <= 0.0) continue;
-        const Spectrum fr = mat.bxdf->f(frame.to_local(wo), wi_l);
+        const Vec3 wo_l = frame.to_local(wo);
+        const raster::SunDiskRule& rule = disk_rules[static_cast<size_t>(mat.disk_rule)];
+        const double cos_mirror = -wo_l.x() * wi_l.x() - wo_l.y() * wi_l.y() + wo_l.z() * wi_l.z();
+        if (rule.dirs.size() == 1 || !(cos_mirror > mat.disk_cos_cut)) {  // the point Sun: all this lobe needs here
+          const Spectrum fr = mat.bxdf->f(wo_l, wi_l);
+          for (int b = 0; b < nb; ++b)
+            f.radiance[static_cast<size_t>(b) * n + i] = static_cast<float>(fr[b] * wi_l.z() * vis);
+          continue;
+        }
+        // Narrow lobe: the BRDF averaged over the Sun's disk (fixed rule, fixed order).
+        std::array<double, kMaxBands> acc{};
+        for (size_t k = 0; k < rule.dirs.size(); ++k) {
+          const Vec3 wk = frame.to_local(rule.dirs[k]);
+          if (!(wk.z() > 0.0 && ng.dot(rule.dirs[k]) > 0.0)) continue;
+          const Spectrum fr = mat.bxdf->f(wo_l, wk);
+          for (int b = 0; b < nb; ++b) acc[static_cast<size_t>(b)] += rule.weights[k] * fr[b] * wk.z();
+        }
         for (int b = 0; b < nb; ++b)
-          f.radiance[static_cast<size_t>(b) * n + i] = static_cast<float>(fr[b] * wi_l.z() * vis);
+          f.radiance[static_cast<size_t>(b) * n + i] = static_cast<float>(acc[static_cast<size_t>(b)] * vis);
       }
   });
   return f;

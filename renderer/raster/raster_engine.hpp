@@ -5,9 +5,10 @@
 // Light curve (render): a G-buffer of the observer's frame (same OrthoCamera pixels as the path
 // tracer) and the Sun's shadow map are rasterised in float framebuffers; each pixel is shaded on
 // the CPU with the material library's own BRDFs (the path tracer's code: Ashikhmin–Shirley,
-// Lambert, vertex normals, macro roughness), direct sunlight from the Sun's centre direction,
-// self-shadowing from the shadow map. No inter-reflection, no Earthshine, no Sun disk: it is
-// the path tracer at max_depth 1 with a point Sun and a shadow map (docs/raster.md lists the
+// Lambert, vertex normals, macro roughness), direct sunlight from the Sun's disk (a fixed
+// quadrature for narrow lobes near their mirror direction, sun_disk.hpp; the centre direction
+// elsewhere), self-shadowing from the shadow map (centre direction). No inter-reflection, no
+// Earthshine: it is the path tracer at max_depth 1 with a shadow map (docs/raster.md lists the
 // differences). sigma_m2 = 0, samples = pixels shaded.
 //
 // Debug views (draw_view): shaded | normals | parts | wire | overlay as 8-bit RGB images.

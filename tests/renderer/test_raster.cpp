@@ -1,6 +1,6 @@
 // The raster engine against the path tracer at max_depth 1 (direct sunlight, one bounce): the
-// same BRDFs, framing and pixels, but a point Sun instead of the 0.27° disk and a shadow map
-// instead of shadow rays. The path tracer's 1σ is kept ≤ 0.25% so that the 1% (convex) and
+// same BRDFs, framing, pixels and Sun disk (the raster's by a fixed quadrature), but a shadow
+// map instead of shadow rays and a fixed 2×2 sub-pixel grid instead of jittered samples. The path tracer's 1σ is kept ≤ 0.25% so that the 1% (convex) and
 // 3% (GOES 8, self-shadowing) tolerances measure the raster approximation, not noise.
 #include <catch2/catch.hpp>
 
@@ -84,6 +84,30 @@ TEST_CASE("raster matches the path tracer at max_depth 1 on convex primitives wi
   WARN("convex primitives: worst |raster − path| / path = " << worst);
 }
 
+TEST_CASE("raster averages narrow lobes over the Sun's disk: glossy and mirror plates within 1% of the path tracer",
+          "[raster]") {
+  // A flat plate has one normal, so no sub-pixel aliasing: what is left is the Sun's treatment.
+  // The observer is at the mirror direction of the Sun's centre and 0.15°–0.6° off it (the
+  // disk's radius is 0.27°): a point Sun overestimates the peak of a narrow lobe and
+  // underestimates its flank (measured with the point Sun: mirror +16.9% at the peak, −2.1%
+  // at 0.6°, solar cells +0.8%; with the disk: worst 0.54%; docs/raster.md).
+  double worst = 0.0;
+  for (const char* material : {"solar_cell", "aluminium_tape", "mirror"}) {
+    const Model plate = make_plate(1.0, material);
+    for (double off_deg : {0.0, 0.15, 0.3, 0.6}) {
+      const Eigen::Vector3d sun = dir_deg(30, 0), obs = dir_deg(30 + off_deg, 180);
+      const Pair p = compare(plate, pose_model(plate), sun, obs, 128);
+      if (!(p.path > 1e-3)) continue;  // the mirror's far flank: nothing to compare
+      const double rel = (p.raster - p.path) / p.path;
+      worst = std::max(worst, std::abs(rel));
+      INFO(material << " observer " << off_deg << "° off the mirror direction: raster " << p.raster << " path " << p.path
+                    << " ± " << p.path_sigma);
+      CHECK(std::abs(rel) < 0.01);
+    }
+  }
+  WARN("glossy and mirror plates: worst |raster − path| / path = " << worst);
+}
+
 TEST_CASE("raster matches the path tracer at max_depth 1 on GOES 8 (self-shadowing) within 3%", "[raster]") {
   const Model m = resolve_model(GLINT_ASSETS_DIR, "goes8");
   const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> views{
@@ -112,6 +136,7 @@ TEST_CASE("raster matches the path tracer at max_depth 1 on GOES 8 (self-shadowi
   // tracer's jittered samples integrate them). Checked against a looser, documented bound.
   const Pair z = compare(m, pose_model(m), dir_deg(45, 90), dir_deg(45, 90), 256);
   INFO("GOES 8 zero phase: raster " << z.raster << " path " << z.path);
+  WARN("GOES 8 zero phase: (raster − path) / path = " << (z.raster - z.path) / z.path);
   CHECK(std::abs(z.raster - z.path) < 0.15 * z.path);
 }
 
