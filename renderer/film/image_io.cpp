@@ -211,7 +211,10 @@ void write_png_rgb(const std::string& path, int width, int height, const std::ve
     std::filesystem::create_directories(p.parent_path(), ec);
     if (ec) throw ComputeError(ErrorCode::io_error, "cannot create folder " + p.parent_path().string() + ": " + ec.message());
   }
-  write_png(path, width, height, 3, rgb.data());
+  // write_png takes OpenCV's B, G, R order
+  std::vector<unsigned char> bgr(rgb.size());
+  for (size_t i = 0; i < rgb.size(); i += 3) bgr[i] = rgb[i + 2], bgr[i + 1] = rgb[i + 1], bgr[i + 2] = rgb[i];
+  write_png(path, width, height, 3, bgr.data());
 }
 
 }  // namespace glint::render

@@ -42,7 +42,7 @@ Command add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     server::Scenario s = server::load_scenario_file(a->scenario);
     if (seed->count()) s = server::derive_scenario(s, {{"render", {{"seed", a->seed}}}});
     if (!a->force) server::check_work_budget(server::estimate_work(s));
-    if (s.outputs.frames_every > 0) {
+    if (s.outputs.frames_every > 0 || s.outputs.overlay_every > 0) {
       std::error_code ec;
       const std::string frames = a->out + "/frames";
       if (std::filesystem::exists(frames, ec) && !std::filesystem::is_directory(frames, ec))

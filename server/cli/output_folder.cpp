@@ -24,9 +24,11 @@ namespace {
 const char* const kManifest = "manifest.json";
 const char* const kOutputs[] = {"lightcurve.csv", "lightcurve.json", "lightcurve.png"};
 
+// frames/frame_* (path-traced) and frames/overlay_* (the raster overlay view); temporary
+// files there start with '.' and are not frames.
 bool is_frame(const fs::path& p) {
   const std::string n = p.filename().string();
-  return n.rfind("frame_", 0) == 0;
+  return n.rfind("frame_", 0) == 0 || n.rfind("overlay_", 0) == 0;
 }
 
 }  // namespace

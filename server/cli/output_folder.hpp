@@ -3,7 +3,7 @@
 //  - a lock (flock on DIR/.glint.lock) held for the whole run: a second run into the same
 //    folder fails at once with InputError(ErrorCode::output_busy, "--out") instead of mixing bytes;
 //  - supersede(): before the run, the files a previous run left (those its manifest.json lists,
-//    and the known names lightcurve.csv/.json/.png and frames/frame_*) are removed, so nothing
+//    and the known names lightcurve.csv/.json/.png, frames/frame_* and frames/overlay_*) are removed, so nothing
 //    in the folder looks current that this run did not write;
 //  - write_manifest(): after a successful run, manifest.json names the files of this run.
 #include <string>

@@ -15,6 +15,7 @@
 #include "server/output/plot_lightcurve.hpp"
 #include "server/pipeline/executor.hpp"
 #include "server/pipeline/ordered_workers.hpp"
+#include "server/pipeline/overlay_frames.hpp"
 
 namespace glint::server {
 namespace {
@@ -49,6 +50,7 @@ RunReport run_curve(const Simulation& sim, RowSink& sink, const RunOptions& opti
   report.exposure_samples = sim.exposure_samples();
   const int every = options.out_dir.empty() ? 0 : scenario.outputs.frames_every;
   if (every > 0) std::filesystem::create_directories(options.out_dir + "/frames");
+  const OverlayFrames overlays(sim, options.out_dir);  // outputs.overlay_every (none without a folder)
   auto compute = [&](std::uint64_t i) {
     // One render per worker thread at a time: the workers already fill the cores, and nested
     // TBB tiles would only oversubscribe them. (Results do not depend on it.)
@@ -57,6 +59,7 @@ RunReport run_curve(const Simulation& sim, RowSink& sink, const RunOptions& opti
     single.execute([&] {
       if (every > 0 && i % static_cast<std::uint64_t>(every) == 0) write_frames(sim, i, options.out_dir, scenario.outputs.frame_format);
       row = sim.compute_row(i);
+      if (overlays.due(i)) overlays.write(row);  // the row's magnitude goes into its text block
     });
     return row;
   };

@@ -2,7 +2,7 @@
 // Runs light curves. run_curve: one curve of a Simulation through any RowSink, cancellable,
 // on the shared executor — what every front end calls (the CLI's files, a survey's in-memory
 // series, a service job). run_simulation: a whole scenario into a folder (lightcurve.csv,
-// lightcurve.json, lightcurve.png and frames), the CLI's `glint simulate`.
+// lightcurve.json, lightcurve.png, frames and overlay frames), the CLI's `glint simulate`.
 #include <string>
 
 #include "dynamics/core/progress.hpp"

@@ -213,11 +213,18 @@ LightCurveRow Simulation::compute_row(std::size_t index) const {
 }
 
 Simulation::Frame Simulation::render_frame(std::size_t index, render::FrameImages* images) const {
+  return frame_of(index, images, true);
+}
+
+Simulation::Frame Simulation::frame_at(std::size_t index) const { return frame_of(index, nullptr, false); }
+
+Simulation::Frame Simulation::frame_of(std::size_t index, render::FrameImages* images, bool render) const {
   const double t_s = scenario_.time.offsets_s.at(index);
   View v = view_at(scenario_.time.start + t_s, t_s);
   Frame f;
-  f.result = assets_->engine->render(v.pose, view_geometry(v), render::SampleKey{options_.curve_index, index * kSubsampleStride},
-                                     images);
+  if (render)
+    f.result = assets_->engine->render(v.pose, view_geometry(v),
+                                       render::SampleKey{options_.curve_index, index * kSubsampleStride}, images);
   f.sun_dir_body = v.sun_dir_body;
   f.obs_dir_body = v.obs_dir_body;
   f.phase_angle_deg = v.geometry.phase_angle_rad * kRad2Deg;

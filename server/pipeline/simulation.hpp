@@ -84,6 +84,11 @@ class Simulation {
   };
   const render::MaterialLibrary& materials() const { return assets_->materials; }
   Frame render_frame(std::size_t index, render::FrameImages* images) const;
+  /// render_frame without the render (result left empty): the geometry, pose and rates of
+  /// epoch `index`, what a debug view draws. Thread-safe.
+  Frame frame_at(std::size_t index) const;
+  /// The rigid body of the attitude dynamics (inertia at the base pose; I_d, modes).
+  const RigidBody& body() const { return *body_; }
   StageTimes stage_times() const;
 
  private:
@@ -91,6 +96,7 @@ class Simulation {
   View view_at(const Epoch& t_obs, double t_s) const;
   render::ViewGeometry view_geometry(const View& v) const;
   render::JointAngles joint_angles_at(double t_s, const Eigen::Vector3d& sun_dir_body) const;
+  Frame frame_of(std::size_t index, render::FrameImages* images, bool render) const;
 
   void build_curve(CurveReferences curve);
 

@@ -80,6 +80,8 @@ struct ObservingSpec {
 struct OutputSpec {
   int frames_every = 0;            ///< write frame images every k epochs (0: none)
   std::string frame_format = "png";///< png | exr | both
+  int overlay_every = 0;           ///< write the raster engine's overlay view every k epochs (0: none)
+  int overlay_resolution = 512;    ///< [px] side of the (square) overlay images
   bool plot = true;                ///< lightcurve.png
 };
 

@@ -244,6 +244,8 @@ OutputSpec parse_outputs(JsonReader r) {
   OutputSpec o;
   o.frames_every = static_cast<int>(r.opt_int("frames_every", 0, INT32_MAX).value_or(0));
   o.frame_format = r.opt_enum("frame_format", {"png", "exr", "both"}).value_or("png");
+  o.overlay_every = static_cast<int>(r.opt_int("overlay_every", 0, INT32_MAX).value_or(0));
+  o.overlay_resolution = static_cast<int>(r.opt_int("overlay_resolution", 64, 4096).value_or(o.overlay_resolution));
   o.plot = r.get_bool_or("plot", true);
   r.finish();
   return o;
