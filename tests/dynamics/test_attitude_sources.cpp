@@ -7,7 +7,7 @@
 
 #include "dynamics/attitude/attitude_config.hpp"
 #include "dynamics/core/error.hpp"
-#include "dynamics/environment/kepler_environment.hpp"
+#include "tests/dynamics/two_body_environment.hpp"
 
 using namespace glint;
 
@@ -49,11 +49,7 @@ TEST_CASE("tabulated source: SLERP is exact for constant-rate rotation; rate fro
 
 TEST_CASE("pointing laws: nadir and Sun boresight, orbit-rate body rate", "[attitude]") {
   const Epoch t0 = parse_iso8601_utc("2024-03-01T00:00:00Z");
-  KeplerElements el;
-  el.a_m = 7000e3;
-  el.i_rad = 0.9;
-  el.epoch = t0;
-  auto env = std::make_shared<KeplerEnvironment>(el, t0, 7200);
+  const auto env = test::circular_orbit_environment(t0, 7000e3, 0.9);
   const PointingSource nadir(PointingSource::Law::nadir, env, {}, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());
   const PointingSource sun(PointingSource::Law::sun, env, {}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
   const double n = std::sqrt(kEarthGM_m3ps2 / std::pow(7000e3, 3));
@@ -75,16 +71,16 @@ TEST_CASE("pointing laws: nadir and Sun boresight, orbit-rate body rate", "[atti
 TEST_CASE("attitude config: accepted forms and errors that name the pointer", "[attitude]") {
   using nlohmann::json;
   const AttitudeConfig a = parse_attitude_config(json::parse(R"({"model":"torque_free","q0":[1,0,0,0],"omega0_radps":[0,0,0.1]})"), "/attitude");
-  CHECK(a.model == "torque_free");
+  CHECK(a.model == AttitudeModel::torque_free);
   CHECK(a.initial.omega0_B_radps.z() == 0.1);
   const AttitudeConfig b = parse_attitude_config(json::parse(R"({"model":"perturbed","elements":{"mode":"SAM+","id_over_is":0.98,
       "p_e_s":600,"pole":{"ra_deg":10,"dec_deg":20}},"torques":{"gravity_gradient":{"model":"geopotential","degree":12},
       "eddy_current":{"magnetic_tensor":[[1,0,0],[0,1,0],[0,0,1]]}},"dissipation":{"slug":{"inertia_kgm2":18,"damping_kgm2ps":0.18}},
       "integrator":{"method":"rkf78","rel_tol":1e-9}})"), "/attitude");
   CHECK(b.initial.elements->id_over_is == 0.98);
-  CHECK(b.torques.gravity_gradient == "geopotential");
+  CHECK(b.torques.gravity_gradient == GravityGradientModel::geopotential);
   CHECK(b.dissipation.slug->inertia_kgm2 == 18);
-  CHECK(b.integrator.method == "rkf78");
+  CHECK(b.integrator.method == IntegratorMethod::rkf78);
   CHECK_THROWS_WITH(parse_attitude_config(json::parse(R"({"model":"torque_free","q0":[1,0,0,0],"omega0_radps":[0,0,1],"foo":1})"), "/attitude"),
                     Catch::Contains("/attitude/foo"));
   CHECK_THROWS_WITH(parse_attitude_config(json::parse(R"({"model":"torque_free","q0":[2,0,0,0],"omega0_radps":[0,0,1]})"), "/attitude"),
