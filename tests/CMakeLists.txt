@@ -26,6 +26,7 @@ glint_add_test_binary(test_server server glint_server)
 glint_add_test_binary(test_service service glint_service)
 # The raster tests link the raster engine in (the glint binary loads it as glint_raster.so).
 glint_link_raster_objects(test_renderer)
+glint_link_raster_objects(test_server)  # overlay frames (test_overlay_frames.cpp) draw with the raster engine
 
 # The Python client's tests (clients/python/tests) start real servers on loopback; they run in
 # the venv scripts/install-deps.sh creates (.venv-client).

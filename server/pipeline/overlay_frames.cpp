@@ -14,7 +14,7 @@
 #include "dynamics/util/temp_files.hpp"
 #include "renderer/film/image_io.hpp"
 #include "renderer/model/mass_properties.hpp"
-#include "renderer/raster/raster_engine.hpp"
+#include "renderer/raster/raster_module.hpp"
 
 namespace glint::server {
 
@@ -71,7 +71,7 @@ OverlayFrames::OverlayFrames(const Simulation& sim, const std::string& out_dir) 
   render::RenderSettings s = sim.scenario().render;
   s.resolution = o.overlay_resolution;
   s.earthshine = false;  // the raster engine draws direct sunlight only
-  engine_ = render::make_raster_engine(sim.model(), sim.materials(), s);
+  engine_ = render::raster_module().make_engine(sim.model(), sim.materials(), s);
   std::error_code ec;
   fs::create_directories(fs::path(out_dir_) / "frames", ec);
   if (ec) throw InputError(ErrorCode::io_error, "--out", "cannot create '" + out_dir_ + "/frames': " + ec.message());
@@ -100,8 +100,8 @@ void OverlayFrames::write(const LightCurveRow& row) const {
   }
   const Eigen::Vector3d h = sim_.body().angular_momentum_B(f.omega_body_radps);
   if (h.norm() > 0.0) info.h_body = h.normalized();
-  const render::RgbImage img =
-      engine_->draw_view(render::DebugView::overlay, f.pose, {f.sun_dir_body, f.obs_dir_body, std::nullopt}, info);
+  const render::RgbImage img = render::raster_module().draw_view(
+      *engine_, render::DebugView::overlay, f.pose, {f.sun_dir_body, f.obs_dir_body, std::nullopt}, info);
 
   // Temporary name beside the final one (same folder: the rename is atomic), not an
   // overlay_* name, so a run that stops early never leaves a frame that looks finished.

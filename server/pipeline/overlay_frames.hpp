@@ -17,7 +17,7 @@
 #include "server/pipeline/simulation.hpp"
 
 namespace glint::render {
-class RasterEngine;
+class RenderEngine;
 }
 
 namespace glint::server {
@@ -25,7 +25,8 @@ namespace glint::server {
 class OverlayFrames {
  public:
   /// Inactive (due() always false) if `out_dir` is empty or the scenario asks for none; else
-  /// builds the raster engine (outputs.overlay_resolution, the scenario's bands).
+  /// builds the raster engine (outputs.overlay_resolution, the scenario's bands) before the
+  /// run, loading the raster module (ComputeError opengl if it is missing: exit 3).
   OverlayFrames(const Simulation& sim, const std::string& out_dir);
   ~OverlayFrames();
   OverlayFrames(const OverlayFrames&) = delete;
@@ -41,7 +42,7 @@ class OverlayFrames {
   const Simulation& sim_;
   std::string out_dir_;
   std::uint64_t every_ = 0;
-  std::unique_ptr<render::RasterEngine> engine_;
+  std::unique_ptr<render::RenderEngine> engine_;  ///< made by the raster module (raster_module.hpp)
 };
 
 /// The overlay's text block for `row` of `sim` (one line each).
