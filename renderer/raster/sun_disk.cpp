@@ -103,25 +103,30 @@ DiskRuleChoice disk_rule_for(const BxDF& bxdf, int n_bands) {
   for (double incidence_deg : {0.0, 45.0, 70.0})
     for (bool across : {false, true})
       for (double o : ladder) configs.push_back(config(incidence_deg * kPi / 180.0, o * a, across));
+  // The 512-point reference near the mirror direction (where the peak is, and the rule is
+  // chosen); farther out the chosen rule is the reference of the cut (cheaper: engine build time).
+  auto offset_of = [&](size_t c) { return ladder[c % ladder.size()]; };
+  auto is_near = [&](size_t c) { return std::find(near.begin(), near.end(), offset_of(c)) != near.end(); };
   std::vector<std::array<double, kMaxBands>> ref(configs.size());
   std::array<double, kMaxBands> peak{};
   for (size_t c = 0; c < configs.size(); ++c) {
+    if (!is_near(c)) continue;
     disk_average(bxdf, n_bands, sun_disk_rule(configs[c].sun, 512), configs[c].wo, ref[c]);
     for (int b = 0; b < n_bands; ++b) peak[static_cast<size_t>(b)] = std::max(peak[static_cast<size_t>(b)], ref[c][static_cast<size_t>(b)]);
   }
-  auto offset_of = [&](size_t c) { return ladder[c % ladder.size()]; };
   DiskRuleChoice choice{kDiskRuleSizes.back(), kPi};
   for (int n : kDiskRuleSizes) {  // the smallest rule good enough near the mirror direction
     bool ok = true;
     for (size_t c = 0; c < configs.size() && ok; ++c)
-      if (std::find(near.begin(), near.end(), offset_of(c)) != near.end())
-        ok = max_error(bxdf, n_bands, configs[c], n, ref[c], peak) <= kDiskRuleTolerance;
+      if (is_near(c)) ok = max_error(bxdf, n_bands, configs[c], n, ref[c], peak) <= kDiskRuleTolerance;
     if (ok) {
       choice.points = n;
       break;
     }
   }
   if (choice.points == 1) return {1, 0.0};
+  for (size_t c = 0; c < configs.size(); ++c)
+    if (!is_near(c)) disk_average(bxdf, n_bands, sun_disk_rule(configs[c].sun, choice.points), configs[c].wo, ref[c]);
   // Beyond which offset the point Sun is as good: the largest ladder offset where it is not, one step on.
   double cut = 0.0;
   for (size_t c = 0; c < configs.size(); ++c)

@@ -10,15 +10,15 @@
 // exactly the irradiance of a uniform disk, ∫ L cos θ dω = 1 (the path tracer's normalisation).
 // n = 1 is the point Sun: the centre direction with weight 1.
 //
-// How many points a material needs is decided once per material (disk_points_for): the
+// How many points a material needs is decided once per material (disk_rule_for): the
 // smallest rule of kDiskRuleSizes whose disk average of its BRDF differs from a 512-point
 // reference by less than kDiskRuleTolerance of the lobe's peak, over specular configurations
 // at 0°, 45° and 70° incidence with the lobe 0 to 2.5 disk radii from the Sun's centre
-// (measured: Lambert, white paint, graphite 1; MLI, aluminised Kapton, bare aluminium 2;
-// aluminium tape 4; solar cells 32; mirror 256).
+// (measured: Lambert, white paint, graphite 1; MLI, aluminised Kapton, bare aluminium 2
+// within 2.7°; aluminium tape 4 within 4.3°; solar cells 32 within 4.3°; mirror 256 within 1.6°).
 // Lambertian and broad lobes keep one point (nothing to average: the result is the point Sun's).
 // Far from the mirror direction the lobe is flat across the disk: there the point Sun is used
-// (the cut is measured the same way, on offsets up to 400 disk radii), which keeps the cost of
+// (the cut is measured against the chosen rule, on offsets up to 400 disk radii), which keeps the cost of
 // the rule to the pixels near a glint.
 #include <array>
 #include <vector>
