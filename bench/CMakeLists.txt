@@ -4,6 +4,7 @@ foreach(src ${bench_srcs})
   get_filename_component(n ${src} NAME_WE)
   add_executable(${n} ${src})
   target_link_libraries(${n} PRIVATE glint_server TBB::tbb)
+  glint_link_plots_objects(${n})  # the plots (glint_plots.so for the executable) linked in
   if(n STREQUAL "bench_raster")
     glint_link_raster_objects(${n})
   endif()

@@ -13,7 +13,7 @@
 #include "renderer/photometry/band.hpp"
 #include "renderer/photometry/magnitude.hpp"
 #include "server/output/lightcurve_writer.hpp"
-#include "server/output/plot_lightcurve.hpp"
+#include "server/plots/plots_module.hpp"
 
 using namespace glint;
 using Clock = std::chrono::steady_clock;
@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
       p.mag[1].push_back((f & server::kUnobservableFlags) ? NAN : m - 0.4);
     }
     auto t0 = Clock::now();
-    server::write_lightcurve_png(p, dir + "/lightcurve_" + std::to_string(n) + ".png");
+    server::plots().write_lightcurve_png(p, dir + "/lightcurve_" + std::to_string(n) + ".png", {});
     std::printf("plot: %llu epochs rendered and written in %.3f s\n", static_cast<unsigned long long>(n),
                 seconds_since(t0));
   }

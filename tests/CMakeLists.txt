@@ -27,6 +27,11 @@ glint_add_test_binary(test_service service glint_service)
 # The raster tests link the raster engine in (the glint binary loads it as glint_raster.so).
 glint_link_raster_objects(test_renderer)
 glint_link_raster_objects(test_server)  # overlay frames (test_overlay_frames.cpp) draw with the raster engine
+# The plots (glint_plots.so for the executable) linked in: pipeline, survey and plot tests draw.
+glint_link_plots_objects(test_server)
+glint_link_plots_objects(test_service)
+# The false-colour table is checked against OpenCV's own colour map.
+target_link_libraries(test_renderer PRIVATE opencv_core opencv_imgproc)
 
 # The Python client's tests (clients/python/tests) start real servers on loopback; they run in
 # the venv scripts/install-deps.sh creates (.venv-client).

@@ -11,8 +11,6 @@
 #include <png.h>
 #include <zlib.h>
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -145,16 +143,17 @@ std::vector<unsigned char> tone_map(const FrameImages& f, const ImageOptions& o)
   }
   std::vector<unsigned char> out(n * 3);
   if (o.false_colour) {
-    cv::Mat grey(f.height, f.width, CV_8UC1);
+    // matplotlib's inferno (the map OpenCV's COLORMAP_INFERNO is), so no OpenCV at start-up
+    static constexpr unsigned char kInferno[256][3] = {
+#include "renderer/film/inferno_lut.inc"
+    };
     for (size_t i = 0; i < n; ++i) {
       // log scale over 4 decades below white
       const double v = f.radiance[0][i] / white;
       const double l = v > 0.0 ? std::clamp(1.0 + std::log10(v) / 4.0, 0.0, 1.0) : 0.0;
-      grey.data[i] = static_cast<unsigned char>(std::lround(255.0 * l));
+      const auto* rgb = kInferno[std::lround(255.0 * l)];
+      out[i * 3] = rgb[2], out[i * 3 + 1] = rgb[1], out[i * 3 + 2] = rgb[0];  // B, G, R
     }
-    cv::Mat colourised;
-    cv::applyColorMap(grey, colourised, cv::COLORMAP_INFERNO);
-    std::copy(colourised.data, colourised.data + n * 3, out.begin());
     return out;
   }
   for (size_t i = 0; i < n; ++i)

@@ -8,7 +8,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "server/analysis/analyze_curve.hpp"
-#include "server/analysis/plot_analysis.hpp"
+#include "server/plots/plots_module.hpp"
 #include "server/analysis/series_csv.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/global_options.hpp"
@@ -100,8 +100,8 @@ Command add_analyze_command(CLI::App& app, const GlobalOptions& global) {
       const std::string stem = in.stem().string();
       png_periodogram = (dir / (stem + "_periodogram.png")).string();
       png_folded = (dir / (stem + "_folded.png")).string();
-      analysis::write_periodogram_png(a, in.filename().string() + " (" + c.band + ")", png_periodogram);
-      analysis::write_phase_folded_png(a, o->fold_period_s, in.filename().string(), png_folded);
+      server::plots().write_periodogram_png(a, in.filename().string() + " (" + c.band + ")", png_periodogram);
+      server::plots().write_phase_folded_png(a, o->fold_period_s, in.filename().string(), png_folded);
     }
     if (o->format == "json") {
       nlohmann::json j = analysis::to_json(a);

@@ -4,7 +4,7 @@
 #include "server/cli/commands.hpp"
 #include "server/cli/global_options.hpp"
 #include "server/cli/output_file.hpp"
-#include "server/output/plot_lightcurve.hpp"
+#include "server/plots/plots_module.hpp"
 #include "server/output/read_lightcurve.hpp"
 
 namespace glint::cli {
@@ -33,7 +33,7 @@ Command add_plot_command(CLI::App& app, const GlobalOptions& global) {
               out = (slash == std::string::npos ? std::string() : o->csv.substr(0, slash + 1)) + "lightcurve.png";
             }
             write_images_via_temp(out, "--out", [&](const std::string& t) {
-              server::write_lightcurve_png(s, t, {o->width, o->height, o->time_unit});
+              server::plots().write_lightcurve_png(s, t, {o->width, o->height, o->time_unit});
               return std::vector<std::string>{t};
             });
           }};

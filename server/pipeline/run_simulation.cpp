@@ -12,7 +12,7 @@
 #include "glint/version.hpp"
 #include "renderer/film/image_io.hpp"
 #include "server/output/lightcurve_writer.hpp"
-#include "server/output/plot_lightcurve.hpp"
+#include "server/plots/plots_module.hpp"
 #include "server/pipeline/executor.hpp"
 #include "server/pipeline/ordered_workers.hpp"
 #include "server/pipeline/overlay_frames.hpp"
@@ -124,7 +124,7 @@ RunReport run_simulation(const Simulation& sim, const RunOptions& options) {
   if (scenario.outputs.plot) {
     PlotSeries& series = writer.plot_series();
     series.title = (scenario.name.empty() ? sim.model().name : scenario.name) + " (" + format_iso8601_utc(scenario.time.start, 0) + ")";
-    write_lightcurve_png(series, options.out_dir + "/lightcurve.png");
+    plots().write_lightcurve_png(series, options.out_dir + "/lightcurve.png", {});
   }
   return report;
 }

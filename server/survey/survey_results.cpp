@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "dynamics/core/error.hpp"
-#include "server/analysis/chart.hpp"
+#include "server/plots/plots_module.hpp"
 #include "server/output/number_format.hpp"
 
 namespace glint::server {
@@ -54,19 +54,13 @@ std::string histogram_csv(const Histogram& h) {
 }
 
 void histogram_png(const Histogram& h, const std::string& title, const std::string& path) {
-  std::vector<std::string> labels;
-  std::vector<double> values;
-  double vmax = 1.0;
+  BarChart c{title, "harmonic label (a f_phi + b f_psi)", "curves", {}, {}};
   for (std::size_t i = 0; i < std::min<std::size_t>(h.rows.size(), 16); ++i) {
-    labels.push_back(h.rows[i].first);
-    values.push_back(static_cast<double>(h.rows[i].second));
-    vmax = std::max(vmax, values.back());
+    c.labels.push_back(h.rows[i].first);
+    c.values.push_back(static_cast<double>(h.rows[i].second));
   }
-  analysis::Chart c = analysis::make_chart(1200, 600, title, "harmonic label (a f_phi + b f_psi)", "curves", 0.0,
-                                           std::max<double>(1.0, static_cast<double>(values.size())), 0.0, 1.1 * vmax);
-  analysis::draw_bars(c, labels, values, {170, 90, 20});
   const std::string tmp = path + ".tmp.png";
-  analysis::write_png(c.image, tmp);
+  plots().write_bar_chart_png(c, tmp);
   std::filesystem::rename(tmp, path);
 }
 

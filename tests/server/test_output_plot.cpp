@@ -8,7 +8,7 @@
 
 #include "dynamics/core/error.hpp"
 #include "server/output/lightcurve_row.hpp"
-#include "server/output/plot_lightcurve.hpp"
+#include "server/plots/plot_lightcurve.hpp"
 
 using namespace glint::server;
 

@@ -12,14 +12,9 @@
 #include <string>
 
 #include "server/output/plot_series.hpp"
+#include "server/plots/plots_module.hpp"  // PlotOptions
 
 namespace glint::server {
-
-struct PlotOptions {
-  int width = 1200;
-  int height = 700;
-  std::string time_unit = "auto";
-};
 
 /// Data-to-pixel mapping of a drawn plot (for tests and overlays).
 struct PlotFrame {

@@ -1,4 +1,4 @@
-#include "server/output/plot_lightcurve.hpp"
+#include "server/plots/plot_lightcurve.hpp"
 
 #include <opencv2/imgproc.hpp>
 

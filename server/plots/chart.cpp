@@ -1,16 +1,15 @@
-#include "server/analysis/chart.hpp"
+#include "server/plots/chart.hpp"
 
 #include <opencv2/imgproc.hpp>
 
 #include "renderer/film/image_io.hpp"
-#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "dynamics/core/error.hpp"
-#include "server/output/plot_lightcurve.hpp"
+#include "server/plots/plot_lightcurve.hpp"
 
 namespace glint::analysis {
 namespace {

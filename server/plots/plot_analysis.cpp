@@ -1,10 +1,10 @@
-#include "server/analysis/plot_analysis.hpp"
+#include "server/plots/plot_analysis.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "server/analysis/chart.hpp"
+#include "server/plots/chart.hpp"
 
 namespace glint::analysis {
 
