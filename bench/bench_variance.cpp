@@ -16,7 +16,7 @@
 //   bench_variance [--cache FILE] [--seeds N] [--ref-seeds R] [--threads T] [--only SUBSTR]
 //                  [--depth D] [--random N] [--materials real|smooth|lambert] [--quick] [--csv]
 //                  [--modes fixed|adaptive|both] [--wrinkles statistical|explicit]
-//                  [--only-material NAME] [--geometry MODEL:sx,sy,sz:ox,oy,oz]...
+//                  [--only-material NAME] [--geometry MODEL:sx,sy,sz:ox,oy,oz]... [--pilot SPP]
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -190,7 +190,7 @@ int main(int argc, char** argv) {
   std::string cache_path = "variance_reference.tsv", only, force_materials;
   int seeds = 24, ref_seeds = 8, threads = 2, n_random = 12;
   bool csv = false;
-  int depth = 4;
+  int depth = 4, pilot_spp = 4;
   std::string which_modes = "both";
   std::vector<std::string> custom;
   WrinkleMode wrinkles = WrinkleMode::statistical;
@@ -207,6 +207,7 @@ int main(int argc, char** argv) {
     else if (a == "--depth") depth = std::stoi(next());
     else if (a == "--quick") seeds = 12, ref_seeds = 6, n_random = 6;
     else if (a == "--csv") csv = true;
+    else if (a == "--pilot") pilot_spp = std::stoi(next());  // the adaptive mode's first pass (spp)
     else if (a == "--modes") which_modes = next();  // fixed | adaptive | both
     else if (a == "--only-material") g_only_material = next();
     else if (a == "--geometry") custom.push_back(next());  // MODEL:sx,sy,sz:ox,oy,oz (body frame), named "custom N"
@@ -232,8 +233,8 @@ int main(int argc, char** argv) {
     Mode f{"fixed spp 16 res 64", base};
     f.s.spp = 16, f.s.resolution = 64;
     if (which_modes != "adaptive") modes.push_back(f);
-    Mode a{"adaptive 1% pilot 4 res 64", base};
-    a.s.spp = 4, a.s.resolution = 64, a.s.target_rel_noise = 0.01, a.s.max_spp = 4096;
+    Mode a{"adaptive 1% pilot " + std::to_string(pilot_spp) + " res 64", base};
+    a.s.spp = pilot_spp, a.s.resolution = 64, a.s.target_rel_noise = 0.01, a.s.max_spp = 4096;
     if (which_modes != "fixed") modes.push_back(a);
   }
 

@@ -19,4 +19,15 @@ std::string executable_dir();
 void* load_module_entry(const std::string& file_name, const char* entry_symbol, ErrorCode code,
                         const std::string& what);
 
+/// A module's table: from `linked_entry` when the module's objects are linked into this binary
+/// (tests and benchmarks; pass the entry point declared weak, null when absent), else from
+/// `file_name` via load_module_entry. The caller keeps it in a function-local static.
+template <class Table>
+const Table* module_table(const Table* (*linked_entry)(), const std::string& file_name, const char* entry_symbol,
+                          ErrorCode code, const std::string& what) {
+  if (linked_entry != nullptr) return linked_entry();
+  using Entry = const Table* (*)();
+  return reinterpret_cast<Entry>(load_module_entry(file_name, entry_symbol, code, what))();
+}
+
 }  // namespace glint

@@ -11,13 +11,8 @@ namespace glint::render {
 
 const RasterModule& raster_module() {
   // A throw leaves the static uninitialised, so a later call tries again (and fails the same way).
-  static const RasterModule* const table = [] {
-    if (glint_raster_module_v1 != nullptr) return glint_raster_module_v1();
-    using Entry = const RasterModule* (*)();
-    const auto entry = reinterpret_cast<Entry>(
-        load_module_entry("glint_raster.so", "glint_raster_module_v1", ErrorCode::opengl, "the raster engine (OSMesa)"));
-    return entry();
-  }();
+  static const RasterModule* const table = module_table(glint_raster_module_v1, "glint_raster.so", "glint_raster_module_v1",
+                                                        ErrorCode::opengl, "the raster engine (OSMesa)");
   return *table;
 }
 

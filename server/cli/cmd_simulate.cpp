@@ -11,8 +11,8 @@
 #include "server/cli/global_options.hpp"
 #include "server/cli/output_folder.hpp"
 #include "server/pipeline/run_simulation.hpp"
+#include "server/pipeline/simulation.hpp"
 #include "server/scenario/scenario.hpp"
-#include "server/scenario/scenario_check.hpp"
 #include "server/scenario/scenario_variant.hpp"
 #include "server/scenario/work_budget.hpp"
 
@@ -50,15 +50,16 @@ Command add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     }
     // One run per folder at a time; earlier outputs go before this run writes (manifest.json
     // then names exactly this run's files).
-    // The scenario is checked first, so a bad one never costs the earlier results.
+    // The scenario is checked (and everything built, once) first, so a bad one never costs
+    // the earlier results. Epochs run in parallel, each rendering single-threaded (run_curve).
     OutputFolder folder(a->out, "--out");
-    server::check_scenario_references(s, assets_dir(global));
+    const server::Simulation sim(s, server::SimulationOptions{assets_dir(global), 1});
     folder.supersede();
     server::RunOptions opt;
     opt.out_dir = a->out;
     opt.threads = a->threads;
     opt.progress = global.quiet ? Progress::Mode::quiet : Progress::Mode::automatic;
-    server::RunReport r = server::run_simulation(s, assets_dir(global), opt);
+    server::RunReport r = server::run_simulation(sim, opt);
     folder.write_manifest(kVersion);
     log::info("simulate: ", r.epochs, " epochs in ", r.wall_s, " s (", r.epochs / std::max(1e-9, r.wall_s - r.setup_s),
               " epochs/s after ", r.setup_s, " s set-up; geometry ", r.stages.geometry_s, " s, attitude ", r.stages.attitude_s,

@@ -11,13 +11,8 @@ namespace glint::server {
 
 const PlotsModule& plots() {
   // A throw leaves the static uninitialised, so a later call tries again (and fails the same way).
-  static const PlotsModule* const table = [] {
-    if (glint_plots_module_v1 != nullptr) return glint_plots_module_v1();
-    using Entry = const PlotsModule* (*)();
-    const auto entry = reinterpret_cast<Entry>(
-        load_module_entry("glint_plots.so", "glint_plots_module_v1", ErrorCode::io_error, "plots and charts (OpenCV)"));
-    return entry();
-  }();
+  static const PlotsModule* const table = module_table(glint_plots_module_v1, "glint_plots.so", "glint_plots_module_v1",
+                                                       ErrorCode::io_error, "plots and charts (OpenCV)");
   return *table;
 }
 

@@ -6,12 +6,9 @@
 namespace glint::service {
 
 const ServeModule& serve_module() {
-  static const ServeModule* const table = [] {
-    using Entry = const ServeModule* (*)();
-    const auto entry = reinterpret_cast<Entry>(load_module_entry("glint_service.so", "glint_service_module_v1",
-                                                                 ErrorCode::io_error, "the HTTP service (glint serve)"));
-    return entry();
-  }();
+  // Never linked in: the service tests call the service's code directly.
+  static const ServeModule* const table = module_table<ServeModule>(nullptr, "glint_service.so", "glint_service_module_v1",
+                                                                    ErrorCode::io_error, "the HTTP service (glint serve)");
   return *table;
 }
 
