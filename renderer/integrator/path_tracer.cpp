@@ -78,6 +78,11 @@ struct Hit {
   float u, v;  // barycentrics of vertices 1 and 2
 };
 
+// Up to this many mirror images of the Sun guide the path's continuation (li_from_hit).
+constexpr int kMaxMirrors = 4;
+// Share of continuation directions drawn toward a mirror image instead of from the BRDF.
+constexpr double kMirrorGuideShare = 0.25;
+
 struct EpochContext {
   RTCScene scene;
   const PosedScene* posed;
@@ -86,6 +91,21 @@ struct EpochContext {
   std::optional<EarthLight> earth;
   double eps;           // [m] ray-origin offset
   int max_depth;
+  // The Sun seen in each lit near-mirror face: the cone of directions (from anywhere) along
+  // which a ray that meets the face is sent on to the Sun by it.
+  std::array<ConeSampler, kMaxMirrors> mirrors{};
+  int n_mirrors = 0;
+
+  // Solid-angle pdf of the continuation direction wi: the defensive mixture of BRDF sampling
+  // (pdf_brdf) and uniform cones toward the mirror images. Unbiased for any mirror list (the
+  // BRDF part covers every direction); the MIS weights against the Sun use this same pdf.
+  double continuation_pdf(double pdf_brdf, const Vec3& wi) const {
+    if (n_mirrors == 0) return pdf_brdf;
+    double cones = 0.0;
+    for (int k = 0; k < n_mirrors; ++k)
+      if (mirrors[static_cast<size_t>(k)].contains(wi)) cones += mirrors[static_cast<size_t>(k)].pdf;
+    return (1.0 - kMirrorGuideShare) * pdf_brdf + kMirrorGuideShare * cones / n_mirrors;
+  }
 };
 
 struct Interaction {
@@ -127,6 +147,8 @@ struct AreaPass {
 namespace {
 
 using path_tracer_detail::Hit;
+using path_tracer_detail::kMaxMirrors;
+using path_tracer_detail::kMirrorGuideShare;
 
 inline RTCRay make_ray(const Vec3& o, const Vec3& d) {
   RTCRay r;
@@ -180,11 +202,39 @@ PathTracer::PathTracer(const Model& model, const MaterialLibrary& library, const
     materials_.push_back({std::move(bxdf), m.roughness, lobe_sample, lobe, isotropic});
   }
   triangles_ = part_triangles(model);
+  collect_mirror_planes();
   for (const auto& part : scene_.parts()) {
     facet_frames_.emplace_back();
     for (const auto& tri : part.triangles)
       facet_frames_.back().push_back(ShadingFrame::from_normal_tangent(tri.normal_part.cast<double>(), Vec3::UnitX()));
   }
+}
+
+void PathTracer::collect_mirror_planes() {
+  // Flat faces of near-mirror materials (lobe exponent ≥ 500, not wrinkled: cover glass,
+  // aluminium tape), grouped by normal per part; the largest (by area) are kept. Sun → such a
+  // face → another surface → observer is the interreflection that BRDF sampling at the other
+  // surface finds only by chance. (Glossy wrinkled MLI and Kapton panels were tried too: their
+  // cones are ~30° wide and the harness showed no gain.)
+  struct Group { int part; Eigen::Vector3d n; double half_angle, area; };
+  std::vector<Group> groups;
+  for (size_t p = 0; p < triangles_.size(); ++p) {
+    const PartTriangles& pt = triangles_[p];
+    for (size_t i = 0; i < pt.prim.size(); ++i) {
+      const MaterialInstance& m = materials_[scene_.parts()[p].triangles[pt.prim[i]].material];
+      if (!(m.lobe_exponent >= 500.0) || (m.roughness && m.roughness->rms_slope > 0.0)) continue;
+      // The reflected direction spreads ~2/√N about the mirror direction for a lobe (n·h)^N.
+      const double half_angle = kSunAngularRadiusRad + 3.0 / std::sqrt(m.lobe_exponent);
+      const Eigen::Vector3d n = pt.normal[i].cast<double>().normalized();
+      auto g = std::find_if(groups.begin(), groups.end(),
+                            [&](const Group& x) { return x.part == static_cast<int>(p) && x.n.dot(n) > 0.99999; });
+      if (g == groups.end()) groups.push_back({static_cast<int>(p), n, half_angle, pt.area_m2[i]});
+      else g->half_angle = std::max(g->half_angle, half_angle), g->area += pt.area_m2[i];
+    }
+  }
+  std::stable_sort(groups.begin(), groups.end(), [](const Group& a, const Group& b) { return a.area > b.area; });
+  for (size_t i = 0; i < groups.size() && i < 16; ++i)
+    mirror_planes_.push_back({groups[i].part, groups[i].n, groups[i].half_angle, groups[i].area});
 }
 
 bool PathTracer::interaction(const EpochContext& ctx, const Hit& h, const Vec3& org, const Vec3& dir,
@@ -320,7 +370,7 @@ Spectrum PathTracer::sample_ld_sun(const EpochContext& ctx, const Interaction& i
   if (f.is_black()) return Spectrum();
   ++rays;
   if (occluded(ctx.scene, it.p_off, wi)) return Spectrum();
-  const double w = power_heuristic(ctx.sun.pdf, pdf_b);
+  const double w = power_heuristic(ctx.sun.pdf, ctx.continuation_pdf(pdf_b, wi));
   return beta * f * static_cast<float>(wi_l.z() * ctx.sun_radiance * w / ctx.sun.pdf);
 }
 
@@ -362,27 +412,37 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     L += sample_ld_sun(ctx, it, beta, ps.get2d(base), rays);
     if (ctx.earth) L += sample_ld_earth(ctx, it, beta, ps.get2d(base + 1000), rays);
 
-    // BRDF sampling: continues the path and finds the Sun by chance.
+    // The continuation: BRDF sampling, which finds the Sun by chance, or (a share
+    // kMirrorGuideShare when a near-mirror face is lit) a direction toward the Sun's image in
+    // that face, so Sun → mirror → here paths are found on purpose.
     // ur.x picks the lobe, ur.y plays Russian roulette (after depth 0 only): skip it if unused
     const Sample2 ub = ps.get2d(base + 1);
     const Sample2 ur = (depth >= 1 || it.lobe_sample) ? ps.get2d(base + 2) : Sample2{0.0, 0.0};
-    const auto wi_l = bxdf.sample_wi(it.wo_l, ur.x, ub.x, ub.y);
-    if (!wi_l) break;
+    std::optional<Vec3> wi_l;
+    const Sample2 um = ctx.n_mirrors > 0 ? ps.get2d(base + 2000) : Sample2{1.0, 0.0};
+    if (um.x < kMirrorGuideShare) {
+      const int k = std::min(ctx.n_mirrors - 1, static_cast<int>(um.y * ctx.n_mirrors));
+      wi_l = it.frame.to_local(ctx.mirrors[static_cast<size_t>(k)].sample(ub.x, ub.y));
+      if (!(wi_l->z() > 0.0)) break;
+    } else {
+      wi_l = bxdf.sample_wi(it.wo_l, ur.x, ub.x, ub.y);
+      if (!wi_l) break;
+    }
     const Vec3 wi = it.frame.from_local(*wi_l);
     if (it.ng.dot(wi) <= 0.0) break;
+    double pdf_b = 0.0;
+    const Spectrum f = bxdf.f_pdf(it.wo_l, *wi_l, pdf_b);
+    prev_pdf = ctx.continuation_pdf(pdf_b, wi);
+    if (!(prev_pdf > 0.0) || f.is_black()) break;
     if (depth + 1 >= ctx.max_depth) {
       // No more surface interactions; only the direct Sun along this ray still counts.
       if (!it.wrinkles && ctx.sun.contains(wi)) {
-        double pdf = 0.0;
-        const Spectrum f = bxdf.f_pdf(it.wo_l, *wi_l, pdf);
         ++rays;
-        if (pdf > 0.0 && !occluded(ctx.scene, it.p_off, wi))
-          L += beta * f * static_cast<float>(wi_l->z() / pdf * ctx.sun_radiance * power_heuristic(pdf, ctx.sun.pdf));
+        if (!occluded(ctx.scene, it.p_off, wi))
+          L += beta * f * static_cast<float>(wi_l->z() / prev_pdf * ctx.sun_radiance * power_heuristic(prev_pdf, ctx.sun.pdf));
       }
       break;
     }
-    const Spectrum f = bxdf.f_pdf(it.wo_l, *wi_l, prev_pdf);
-    if (!(prev_pdf > 0.0)) break;
     beta *= f * static_cast<float>(wi_l->z() / prev_pdf);
     org = it.p_off;
     dir = wi;
@@ -577,6 +637,23 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
     el.sun = sun_dir;
     el.albedo_over_pi = settings_.earth_albedo * kInvPi;
     ctx.earth = el;
+  }
+
+  // This epoch's mirror images of the Sun: the lit faces that intercept the most sunlight
+  // (area × cos incidence), at most kMaxMirrors.
+  {
+    struct Lit { double power; Vec3 axis; double half_angle; };
+    std::vector<Lit> lit;
+    for (const MirrorPlane& m : mirror_planes_) {
+      const Vec3 n = posed.rotation(m.part) * m.normal_part;
+      const double c = n.dot(sun_dir);
+      // A ray along d meets the face and goes on to the Sun if d reflected about n is the
+      // Sun's direction: d = s − 2 (s·n) n.
+      if (c > 0.0) lit.push_back({m.area_m2 * c, sun_dir - 2.0 * c * n, m.cone_half_angle_rad});
+    }
+    std::stable_sort(lit.begin(), lit.end(), [](const Lit& x, const Lit& y) { return x.power > y.power; });
+    for (size_t i = 0; i < lit.size() && i < static_cast<size_t>(kMaxMirrors); ++i)
+      ctx.mirrors[static_cast<size_t>(ctx.n_mirrors++)] = ConeSampler(lit[i].axis, std::cos(lit[i].half_angle));
   }
 
   // The intensity is sampled over the object's projected area (projected_area.hpp), each part

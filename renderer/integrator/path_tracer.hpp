@@ -79,6 +79,7 @@ class PathTracer final : public RenderEngine {
                         SampleKey sample_key, int pass, AreaPass& out) const;
 
   /// Per part, the triangles' guessed unshadowed direct radiance as the area sampler's importance.
+  void collect_mirror_planes();
   void set_facet_importance(const PosedScene& posed, const Vec3& obs_dir, const Vec3& sun_dir, ProjectedArea& area) const;
 
   /// Radiance, variance and sample-count images splatted from an area pass's samples.
@@ -100,6 +101,15 @@ class PathTracer final : public RenderEngine {
   // per part, per triangle: the wrinkle field's tangent frame of the flat facet (part frame)
   std::vector<std::vector<ShadingFrame>> facet_frames_;
   std::vector<PartTriangles> triangles_;  // per part, for sampling the projected area
+  // The flat near-mirror faces (cover glass, aluminium tape): where the Sun's mirror image is,
+  // so paths can be sent toward it (EpochContext::mirrors).
+  struct MirrorPlane {
+    int part;
+    Eigen::Vector3d normal_part;  // unit, part frame
+    double cone_half_angle_rad;   // the Sun's disk widened by the face's lobe
+    double area_m2;
+  };
+  std::vector<MirrorPlane> mirror_planes_;
   int n_bands_;
 };
 

@@ -286,3 +286,48 @@ TEST_CASE("Earthshine on a plate facing the full Earth matches a quadrature with
             .bands[0]
             .intensity_m2 == 0.0);
 }
+
+// Sun → mirror → Lambertian face → observer: a mirror square A (z = 0, normal +z) and a
+// Lambertian square B (x = 0, normal +x) meeting at a right angle. With the Sun at s = (sin a,
+// 0, cos a) the mirror sends a parallel beam onto B's band z < cot a; seen from o = (cos b, 0,
+// −sin b) (A's back hides B below z = tan b) and with paths of two interactions,
+//   I = ρ/π · o_x · s_x · [(1 − tan b) + R (cot a − tan b)],
+// R the mirror's directional albedo at incidence a. BRDF sampling at B finds the mirror's
+// 0.6°-wide image of the Sun by chance; the continuation toward the Sun's mirror images
+// (path_tracer.cpp, EpochContext::mirrors) finds it on purpose, and must stay unbiased.
+TEST_CASE("mirror-lit Lambertian face: the Sun's image in a mirror lights it as the closed form says", "[render]") {
+  auto lib = test_library();
+  Model corner;
+  corner.name = "mirror_corner";
+  corner.materials = {"mirror", "lambert80"};
+  Part part;
+  part.name = "corner";
+  part.closed = false;
+  auto quad = [&](Eigen::Vector3f a, Eigen::Vector3f b, Eigen::Vector3f c, Eigen::Vector3f d, std::uint16_t mat) {
+    const auto i = static_cast<std::uint32_t>(part.mesh.positions.size());
+    part.mesh.positions.insert(part.mesh.positions.end(), {a, b, c, d});
+    part.mesh.triangles.push_back({i, i + 1, i + 2});
+    part.mesh.triangles.push_back({i, i + 2, i + 3});
+    part.mesh.material_of_triangle.insert(part.mesh.material_of_triangle.end(), {mat, mat});
+  };
+  quad({0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, 0);  // A, mirror, normal +z
+  quad({0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1}, 1);  // B, Lambertian 0.8, normal +x
+  corner.parts.push_back(std::move(part));
+  const double a = 60.0 * M_PI / 180, b = 15.0 * M_PI / 180;
+  const Eigen::Vector3d sun(std::sin(a), 0, std::cos(a)), obs(std::cos(b), 0, -std::sin(b));
+  const AshikhminShirley brdf(Spectrum(0.0f), Spectrum(1.0f), 1e4, 1e4);
+  const double R = mirror_albedo(brdf, a, 1e4);
+  const double ref = 0.8 / M_PI * obs.x() * sun.x() * ((1 - std::tan(b)) + R * (1 / std::tan(a) - std::tan(b)));
+  const auto engine = make_path_tracer(corner, lib, settings(32, 128, 2));
+  const RenderResult r = engine->render(pose_model(corner), {sun, obs, std::nullopt}, 0, nullptr);
+  const double got = r.bands[0].intensity_m2, sigma = r.bands[0].sigma_m2;
+  INFO("I=" << got << " ref=" << ref << " (mirror term " << 0.8 / M_PI * obs.x() * sun.x() * R * (1 / std::tan(a) - std::tan(b))
+            << ") sigma=" << sigma << " rel err=" << (got - ref) / ref);
+  CHECK(got == Approx(ref).epsilon(0.01));
+  CHECK(sigma <= 0.006 * ref);
+  // Direct light only: the geometry's part of the closed form alone.
+  const auto direct = make_path_tracer(corner, lib, settings(16, 128, 1));
+  const double ref1 = 0.8 / M_PI * obs.x() * sun.x() * (1 - std::tan(b));
+  CHECK(direct->render(pose_model(corner), {sun, obs, std::nullopt}, 0, nullptr).bands[0].intensity_m2 ==
+        Approx(ref1).epsilon(0.005));
+}
