@@ -82,7 +82,13 @@ int main(int argc, char** argv) {
   const int threads = argc > 2 ? std::atoi(argv[2]) : 2;
   tbb::global_control gc(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
   const auto t_load = Clock::now();
-  const Model model = resolve_model(GLINT_ASSETS_DIR, name, "model");
+  Model model;
+  try {
+    model = resolve_model(GLINT_ASSETS_DIR, name, "model");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_render: %s\nusage: bench_render [MODEL] [THREADS]\n", e.what());
+    return 2;
+  }
   const auto lib = MaterialLibrary::load_directory(std::string(GLINT_ASSETS_DIR) + "/materials");
   size_t tris = 0;
   for (const auto& p : model.parts) tris += p.mesh.triangles.size();

@@ -31,7 +31,7 @@ int Chart::py(double y) const {
 }
 
 Chart make_chart(int width, int height, const std::string& title, const std::string& x_label, const std::string& y_label,
-                 double x0, double x1, double y0, double y1, bool y_flipped) {
+                 double x0, double x1, double y0, double y1, bool y_flipped, bool numeric_x) {
   Chart c;
   c.image = cv::Mat(height, width, CV_8UC3, kWhite);
   c.area = cv::Rect(90, 50, width - 90 - 30, height - 50 - 70);
@@ -42,7 +42,7 @@ Chart make_chart(int width, int height, const std::string& title, const std::str
   c.y_flipped = y_flipped;
   const int font = cv::FONT_HERSHEY_SIMPLEX;
   cv::putText(c.image, title, {c.area.x, 30}, font, 0.6, kBlack, 1, cv::LINE_AA);
-  for (int axis = 0; axis < 2; ++axis) {
+  for (int axis = numeric_x ? 0 : 1; axis < 2; ++axis) {  // a bar chart's x axis is its labels
     const double lo = axis == 0 ? c.x0 : c.y0, hi = axis == 0 ? c.x1 : c.y1;
     const auto ticks = server::nice_ticks(lo, hi, axis == 0 ? 8 : 6);
     const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;

@@ -19,7 +19,7 @@ struct Chart {
 
 /// White canvas with title, axis labels and ticks for the given ranges.
 Chart make_chart(int width, int height, const std::string& title, const std::string& x_label, const std::string& y_label,
-                 double x0, double x1, double y0, double y1, bool y_flipped = false);
+                 double x0, double x1, double y0, double y1, bool y_flipped = false, bool numeric_x = true);
 void draw_line(Chart& c, const std::vector<double>& x, const std::vector<double>& y, cv::Scalar colour, int thickness = 1);
 void draw_points(Chart& c, const std::vector<double>& x, const std::vector<double>& y, cv::Scalar colour, int radius = 2);
 void draw_vmarker(Chart& c, double x, cv::Scalar colour, const std::string& label);

@@ -13,7 +13,8 @@ void bar_chart_png(const BarChart& b, const std::string& path) {
   double vmax = 1.0;
   for (double v : b.values) vmax = std::max(vmax, v);
   analysis::Chart c = analysis::make_chart(1200, 600, b.title, b.x_label, b.y_label, 0.0,
-                                           std::max<double>(1.0, static_cast<double>(b.values.size())), 0.0, 1.1 * vmax);
+                                           std::max<double>(1.0, static_cast<double>(b.values.size())), 0.0, 1.1 * vmax,
+                                           false, false);
   analysis::draw_bars(c, b.labels, b.values, {170, 90, 20});
   analysis::write_png(c.image, path);
 }
