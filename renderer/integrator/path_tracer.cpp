@@ -430,17 +430,17 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     }
     const Vec3 wi = it.frame.from_local(*wi_l);
     if (it.ng.dot(wi) <= 0.0) break;
+    // Only the direct Sun along the last vertex's ray still counts: evaluate f only then.
+    const bool last = depth + 1 >= ctx.max_depth;
+    if (last && (it.wrinkles || !ctx.sun.contains(wi))) break;
     double pdf_b = 0.0;
     const Spectrum f = bxdf.f_pdf(it.wo_l, *wi_l, pdf_b);
     prev_pdf = ctx.continuation_pdf(pdf_b, wi);
     if (!(prev_pdf > 0.0) || f.is_black()) break;
-    if (depth + 1 >= ctx.max_depth) {
-      // No more surface interactions; only the direct Sun along this ray still counts.
-      if (!it.wrinkles && ctx.sun.contains(wi)) {
-        ++rays;
-        if (!occluded(ctx.scene, it.p_off, wi))
-          L += beta * f * static_cast<float>(wi_l->z() / prev_pdf * ctx.sun_radiance * power_heuristic(prev_pdf, ctx.sun.pdf));
-      }
+    if (last) {
+      ++rays;
+      if (!occluded(ctx.scene, it.p_off, wi))
+        L += beta * f * static_cast<float>(wi_l->z() / prev_pdf * ctx.sun_radiance * power_heuristic(prev_pdf, ctx.sun.pdf));
       break;
     }
     beta *= f * static_cast<float>(wi_l->z() / prev_pdf);
