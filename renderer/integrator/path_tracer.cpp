@@ -82,6 +82,10 @@ struct Hit {
 constexpr int kMaxMirrors = 4;
 // Share of continuation directions drawn toward a mirror image instead of from the BRDF.
 constexpr double kMirrorGuideShare = 0.25;
+// Share drawn toward a point on a lit glossy face (glint_faces.hpp).
+constexpr double kGlintGuideShare = 0.25;
+// Lobe exponent from which an unwrinkled Ashikhmin–Shirley surface counts as a near-mirror.
+constexpr double kMirrorLobe = 500.0;
 
 struct EpochContext {
   RTCScene scene;
@@ -95,16 +99,29 @@ struct EpochContext {
   // which a ray that meets the face is sent on to the Sun by it.
   std::array<ConeSampler, kMaxMirrors> mirrors{};
   int n_mirrors = 0;
+  // The lit glossy faces, sampled by area (secondary sources: their glints).
+  EpochGlintFaces glints;
 
-  // Solid-angle pdf of the continuation direction wi: the defensive mixture of BRDF sampling
-  // (pdf_brdf) and uniform cones toward the mirror images. Unbiased for any mirror list (the
-  // BRDF part covers every direction); the MIS weights against the Sun use this same pdf.
-  double continuation_pdf(double pdf_brdf, const Vec3& wi) const {
-    if (n_mirrors == 0) return pdf_brdf;
-    double cones = 0.0;
-    for (int k = 0; k < n_mirrors; ++k)
-      if (mirrors[static_cast<size_t>(k)].contains(wi)) cones += mirrors[static_cast<size_t>(k)].pdf;
-    return (1.0 - kMirrorGuideShare) * pdf_brdf + kMirrorGuideShare * cones / n_mirrors;
+  struct Shares { double cones, glints; };
+  /// The guided shares of the continuation (the rest is BRDF sampling).
+  Shares shares() const {
+    return {n_mirrors > 0 ? kMirrorGuideShare : 0.0, glints.size() > 0 ? kGlintGuideShare : 0.0};
+  }
+  // Solid-angle pdf of the continuation direction wi from x: the defensive mixture of BRDF
+  // sampling (pdf_brdf), uniform cones toward the mirror images and points on the lit glossy
+  // faces. Unbiased for any lists (the BRDF part covers every direction); the MIS weights
+  // against the Sun use this same pdf.
+  double continuation_pdf(double pdf_brdf, const Vec3& wi, const Vec3& x) const {
+    const Shares sh = shares();
+    double pdf = (1.0 - sh.cones - sh.glints) * pdf_brdf;
+    if (sh.cones > 0.0) {
+      double cones = 0.0;
+      for (int k = 0; k < n_mirrors; ++k)
+        if (mirrors[static_cast<size_t>(k)].contains(wi)) cones += mirrors[static_cast<size_t>(k)].pdf;
+      pdf += sh.cones * cones / n_mirrors;
+    }
+    if (sh.glints > 0.0) pdf += sh.glints * glints.pdf(x, wi);
+    return pdf;
   }
 };
 
@@ -199,10 +216,15 @@ PathTracer::PathTracer(const Model& model, const MaterialLibrary& library, const
     const bool lobe_sample = bxdf->uses_lobe_sample();
     const double lobe = m.kind == Material::Kind::ashikhmin_shirley ? std::sqrt(m.nu * m.nv) : 0.0;
     const bool isotropic = m.kind != Material::Kind::ashikhmin_shirley || m.nu == m.nv;
-    materials_.push_back({std::move(bxdf), m.roughness, lobe_sample, lobe, isotropic});
+    const bool wrinkled = m.roughness && m.roughness->rms_slope > 0.0;
+    double rs = 0.0;
+    if (m.kind == Material::Kind::ashikhmin_shirley)
+      for (int b : bands) rs = std::max(rs, static_cast<double>(m.rs[b]));
+    materials_.push_back({std::move(bxdf), m.roughness, lobe_sample, lobe, isotropic, lobe >= path_tracer_detail::kMirrorLobe && !wrinkled, rs});
   }
   triangles_ = part_triangles(model);
   collect_mirror_planes();
+  collect_glint_faces();
   for (const auto& part : scene_.parts()) {
     facet_frames_.emplace_back();
     for (const auto& tri : part.triangles)
@@ -222,7 +244,7 @@ void PathTracer::collect_mirror_planes() {
     const PartTriangles& pt = triangles_[p];
     for (size_t i = 0; i < pt.prim.size(); ++i) {
       const MaterialInstance& m = materials_[scene_.parts()[p].triangles[pt.prim[i]].material];
-      if (!(m.lobe_exponent >= 500.0) || (m.roughness && m.roughness->rms_slope > 0.0)) continue;
+      if (!m.mirror) continue;
       // The reflected direction spreads ~2/√N about the mirror direction for a lobe (n·h)^N.
       const double half_angle = kSunAngularRadiusRad + 3.0 / std::sqrt(m.lobe_exponent);
       const Eigen::Vector3d n = pt.normal[i].cast<double>().normalized();
@@ -235,6 +257,22 @@ void PathTracer::collect_mirror_planes() {
   std::stable_sort(groups.begin(), groups.end(), [](const Group& a, const Group& b) { return a.area > b.area; });
   for (size_t i = 0; i < groups.size() && i < 16; ++i)
     mirror_planes_.push_back({groups[i].part, groups[i].n, groups[i].half_angle, groups[i].area});
+}
+
+void PathTracer::collect_glint_faces() {
+  // Glossy, non-mirror Ashikhmin–Shirley faces (MLI, Kapton, bare aluminium): their glints
+  // light the rest of the object (glint_faces.hpp).
+  std::vector<bool> glossy;
+  std::vector<double> specular;
+  for (const MaterialInstance& m : materials_) {
+    glossy.push_back(!m.mirror && m.lobe_exponent > 0.0 && m.specular_albedo > 0.0);
+    specular.push_back(m.specular_albedo);
+  }
+  std::vector<std::vector<int>> material_of(triangles_.size());
+  for (size_t p = 0; p < triangles_.size(); ++p)
+    for (unsigned prim : triangles_[p].prim)
+      material_of[p].push_back(static_cast<int>(scene_.parts()[p].triangles[prim].material));
+  glint_groups_ = glint_face_groups(triangles_, material_of, glossy, specular);
 }
 
 bool PathTracer::interaction(const EpochContext& ctx, const Hit& h, const Vec3& org, const Vec3& dir,
@@ -370,7 +408,7 @@ Spectrum PathTracer::sample_ld_sun(const EpochContext& ctx, const Interaction& i
   if (f.is_black()) return Spectrum();
   ++rays;
   if (occluded(ctx.scene, it.p_off, wi)) return Spectrum();
-  const double w = power_heuristic(ctx.sun.pdf, ctx.continuation_pdf(pdf_b, wi));
+  const double w = power_heuristic(ctx.sun.pdf, ctx.continuation_pdf(pdf_b, wi, it.p_off));
   return beta * f * static_cast<float>(wi_l.z() * ctx.sun_radiance * w / ctx.sun.pdf);
 }
 
@@ -419,10 +457,16 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     const Sample2 ub = ps.get2d(base + 1);
     const Sample2 ur = (depth >= 1 || it.lobe_sample) ? ps.get2d(base + 2) : Sample2{0.0, 0.0};
     std::optional<Vec3> wi_l;
-    const Sample2 um = ctx.n_mirrors > 0 ? ps.get2d(base + 2000) : Sample2{1.0, 0.0};
-    if (um.x < kMirrorGuideShare) {
+    const auto sh = ctx.shares();
+    const Sample2 um = sh.cones + sh.glints > 0.0 ? ps.get2d(base + 2000) : Sample2{1.0, 0.0};
+    if (um.x < sh.cones) {
       const int k = std::min(ctx.n_mirrors - 1, static_cast<int>(um.y * ctx.n_mirrors));
       wi_l = it.frame.to_local(ctx.mirrors[static_cast<size_t>(k)].sample(ub.x, ub.y));
+      if (!(wi_l->z() > 0.0)) break;
+    } else if (um.x < sh.cones + sh.glints) {
+      Vec3 d;
+      if (!ctx.glints.sample(it.p_off, um.y, ub.x, ub.y, d)) break;
+      wi_l = it.frame.to_local(d);
       if (!(wi_l->z() > 0.0)) break;
     } else {
       wi_l = bxdf.sample_wi(it.wo_l, ur.x, ub.x, ub.y);
@@ -435,7 +479,7 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     if (last && (it.wrinkles || !ctx.sun.contains(wi))) break;
     double pdf_b = 0.0;
     const Spectrum f = bxdf.f_pdf(it.wo_l, *wi_l, pdf_b);
-    prev_pdf = ctx.continuation_pdf(pdf_b, wi);
+    prev_pdf = ctx.continuation_pdf(pdf_b, wi, it.p_off);
     if (!(prev_pdf > 0.0) || f.is_black()) break;
     if (last) {
       ++rays;
@@ -623,7 +667,7 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
 
   EpochContext ctx{posed.get(), &posed, ConeSampler(sun_dir, std::cos(kSunAngularRadiusRad)),
                    1.0 / (kPi * std::pow(std::sin(kSunAngularRadiusRad), 2)), std::nullopt,
-                   2e-5 * std::max(1.0, cam.pixel_m * std::max(cam.width, cam.height)), settings_.max_depth};
+                   2e-5 * std::max(1.0, cam.pixel_m * std::max(cam.width, cam.height)), settings_.max_depth, {}, 0, {}};
   if (settings_.earthshine) {
     if (!view.earth) throw InputError(ErrorCode::missing_field, "view.earth", "earthshine is on but no Earth geometry was given");
     const EarthshineGeometry& e = *view.earth;
@@ -655,6 +699,7 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
     for (size_t i = 0; i < lit.size() && i < static_cast<size_t>(kMaxMirrors); ++i)
       ctx.mirrors[static_cast<size_t>(ctx.n_mirrors++)] = ConeSampler(lit[i].axis, std::cos(lit[i].half_angle));
   }
+  ctx.glints.select(glint_groups_, posed, sun_dir);
 
   // The intensity is sampled over the object's projected area (projected_area.hpp), each part
   // a stratum: I = Σ_p A_p · mean of L over part p's visible points. Every part is sampled by
@@ -743,14 +788,17 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
     }
     if (!(wsum > 0.0)) break;  // nothing lit at all: the pilot is the answer (σ = 0)
     // N from σ_rel² = (Σw)²/N (Neyman, i.i.d.) times the pilot's measured QMC gain
-    // (replicate σ² / i.i.d. σ², floored at 0.1 against a lucky pilot), with a margin of 2
-    // (the 8-replicate σ scatters by ~27%, so aiming at the target itself would miss it on
-    // half the epochs), and never fewer paths than the pilot: only the final pass makes the
-    // estimate, which must not be worse than the pilot's own.
+    // (replicate σ² / i.i.d. σ², floored at 0.1 against a lucky pilot), with a margin kMargin
+    // = 3 on the variance (the 8-replicate σ scatters by ~27%, more where rare glint paths make
+    // the samples heavy-tailed, so aiming at the target itself would miss it on half the
+    // epochs; bench_variance: margin 2 reached ≤ 1.2% true error on 20 of 26 GOES 8 rows, 3
+    // on 22), and never fewer paths than the pilot: only the final pass makes the estimate,
+    // which must not be worse than the pilot's own.
+    constexpr double kMargin = 3.0;
     const double gain = std::clamp(var_iid > 0.0 ? var_rep / var_iid : 1.0, 0.1, 1.0);
     double n_pilot = 0.0;
     for (int p = 0; p < np; ++p) n_pilot += static_cast<double>(pass_data.n[static_cast<size_t>(p)]) * kReplicates;
-    double n_final = std::max(2.0 * gain * std::pow(wsum / settings_.target_rel_noise, 2), n_pilot);
+    double n_final = std::max(kMargin * gain * std::pow(wsum / settings_.target_rel_noise, 2), n_pilot);
     n_final = std::min(n_final, static_cast<double>(settings_.max_spp) * W * H);
     // Spread: 70% by Neyman, 30% as the pilot was spread (by area and guessed intensity), so a
     // part whose pilot σ came out small by chance is not starved.

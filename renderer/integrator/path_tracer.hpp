@@ -17,6 +17,7 @@
 
 #include "dynamics/core/constants.hpp"
 #include "renderer/integrator/camera.hpp"
+#include "renderer/integrator/glint_faces.hpp"
 #include "renderer/integrator/projected_area.hpp"
 #include "renderer/integrator/render_engine.hpp"
 #include "renderer/sampling/sampler.hpp"
@@ -80,6 +81,7 @@ class PathTracer final : public RenderEngine {
 
   /// Per part, the triangles' guessed unshadowed direct radiance as the area sampler's importance.
   void collect_mirror_planes();
+  void collect_glint_faces();
   void set_facet_importance(const PosedScene& posed, const Vec3& obs_dir, const Vec3& sun_dir, ProjectedArea& area) const;
 
   /// Radiance, variance and sample-count images splatted from an area pass's samples.
@@ -92,6 +94,8 @@ class PathTracer final : public RenderEngine {
     bool lobe_sample = true;  // bxdf->uses_lobe_sample(), read once
     double lobe_exponent = 0;  // √(nu·nv) of a glossy lobe, 0 if none: where wrinkle normals are drawn
     bool isotropic = true;     // f does not depend on the tangent: any frame about the normal will do
+    bool mirror = false;       // near-mirror: lobe ≥ kMirrorLobe and not wrinkled (cover glass, tape)
+    double specular_albedo = 0;  // max R_s over bands (Ashikhmin–Shirley), 0 otherwise
   };
   RenderSettings settings_;
   Model model_;  // frames the camera (OrthoCamera::fit), as every engine does
@@ -110,6 +114,7 @@ class PathTracer final : public RenderEngine {
     double area_m2;
   };
   std::vector<MirrorPlane> mirror_planes_;
+  std::vector<GlintFaceGroup> glint_groups_;  // flat glossy faces: secondary sources seen in mirrors
   int n_bands_;
 };
 

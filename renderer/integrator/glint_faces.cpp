@@ -1,0 +1,108 @@
+#include "renderer/integrator/glint_faces.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace glint::render {
+
+std::vector<GlintFaceGroup> glint_face_groups(const std::vector<PartTriangles>& triangles,
+                                              const std::vector<std::vector<int>>& material_of,
+                                              const std::vector<bool>& glossy, const std::vector<double>& specular) {
+  std::vector<GlintFaceGroup> groups;
+  for (size_t p = 0; p < triangles.size(); ++p) {
+    const PartTriangles& pt = triangles[p];
+    for (size_t i = 0; i < pt.prim.size(); ++i) {
+      const int m = material_of[p][i];
+      if (!glossy[static_cast<size_t>(m)]) continue;
+      const Eigen::Vector3d n = pt.normal[i].cast<double>().normalized();
+      auto g = std::find_if(groups.begin(), groups.end(), [&](const GlintFaceGroup& x) {
+        return x.part == static_cast<int>(p) && x.normal_part.dot(n) > 0.99999 &&
+               std::abs(x.normal_part.dot(pt.p0[i].cast<double>() - x.p0[0])) < 1e-4;  // the same plane
+      });
+      if (g == groups.end()) {
+        groups.push_back({static_cast<int>(p), n, {}, {}, {}, 0.0, 0.0});
+        g = groups.end() - 1;
+      }
+      g->p0.push_back(pt.p0[i].cast<double>());
+      g->e1.push_back(pt.e1[i].cast<double>());
+      g->e2.push_back(pt.e2[i].cast<double>());
+      g->area_m2 += pt.area_m2[i];
+      g->specular_albedo = std::max(g->specular_albedo, specular[static_cast<size_t>(m)]);
+    }
+  }
+  return groups;
+}
+
+void EpochGlintFaces::select(const std::vector<GlintFaceGroup>& groups, const PosedScene& posed,
+                             const Eigen::Vector3d& sun_dir) {
+  struct Lit { double power; size_t group; Eigen::Vector3d n; };
+  std::vector<Lit> lit;
+  for (size_t g = 0; g < groups.size(); ++g) {
+    const Eigen::Vector3d n = posed.rotation(groups[g].part) * groups[g].normal_part;
+    const double c = n.dot(sun_dir);
+    if (c > 0.0) lit.push_back({groups[g].area_m2 * groups[g].specular_albedo, g, n});
+  }
+  std::stable_sort(lit.begin(), lit.end(), [](const Lit& a, const Lit& b) { return a.power > b.power; });
+  n_ = 0;
+  for (size_t i = 0; i < lit.size() && n_ < kMax; ++i) {
+    if (!(lit[i].power > 0.0)) break;
+    const GlintFaceGroup& gr = groups[lit[i].group];
+    const Eigen::Isometry3d& tf = posed.body_from_part(gr.part);
+    Face& f = faces_[static_cast<size_t>(n_++)];
+    f.n = lit[i].n;
+    f.p0.clear(), f.e1.clear(), f.e2.clear(), f.cdf.clear();
+    double acc = 0.0;
+    for (size_t t = 0; t < gr.p0.size(); ++t) {
+      f.p0.push_back(tf * gr.p0[t]);
+      f.e1.push_back(tf.linear() * gr.e1[t]);
+      f.e2.push_back(tf.linear() * gr.e2[t]);
+      acc += 0.5 * f.e1.back().cross(f.e2.back()).norm();
+      f.cdf.push_back(acc);
+    }
+    f.area_m2 = acc;
+  }
+}
+
+bool EpochGlintFaces::sample(const Eigen::Vector3d& x, double u0, double u1, double u2, Eigen::Vector3d& wi) const {
+  const double s = u0 * n_;
+  const int k = std::min(n_ - 1, static_cast<int>(s));
+  const Face& f = faces_[static_cast<size_t>(k)];
+  const double a = (s - k) * f.area_m2;
+  const size_t t = std::min(f.cdf.size() - 1, static_cast<size_t>(std::upper_bound(f.cdf.begin(), f.cdf.end(), a) - f.cdf.begin()));
+  // uniform point on the triangle (square-root warp)
+  const double r = std::sqrt(u1);
+  const Eigen::Vector3d q = f.p0[t] + r * (1.0 - u2) * f.e1[t] + r * u2 * f.e2[t];
+  const Eigen::Vector3d d = q - x;
+  const double len = d.norm();
+  if (!(len > 0.0) || std::abs(f.n.dot(d)) < 1e-12 * len) return false;
+  wi = d / len;
+  return true;
+}
+
+double EpochGlintFaces::pdf(const Eigen::Vector3d& x, const Eigen::Vector3d& wi) const {
+  if (n_ == 0) return 0.0;
+  double sum = 0.0;
+  for (int k = 0; k < n_; ++k) {
+    const Face& f = faces_[static_cast<size_t>(k)];
+    const double cos_f = f.n.dot(wi);
+    if (std::abs(cos_f) < 1e-12) continue;
+    const double t = f.n.dot(f.p0[0] - x) / cos_f;  // the group is planar: one crossing at most
+    if (!(t > 0.0)) continue;
+    const Eigen::Vector3d y = x + t * wi;
+    for (size_t i = 0; i < f.p0.size(); ++i) {
+      // barycentrics of y in triangle i (Möller–Trumbore without the ray: y is on the plane)
+      const Eigen::Vector3d w = y - f.p0[i];
+      const double d00 = f.e1[i].dot(f.e1[i]), d01 = f.e1[i].dot(f.e2[i]), d11 = f.e2[i].dot(f.e2[i]);
+      const double d20 = w.dot(f.e1[i]), d21 = w.dot(f.e2[i]);
+      const double den = d00 * d11 - d01 * d01;
+      const double b1 = (d11 * d20 - d01 * d21) / den, b2 = (d00 * d21 - d01 * d20) / den;
+      if (b1 >= 0.0 && b2 >= 0.0 && b1 + b2 <= 1.0) {
+        sum += t * t / (f.area_m2 * std::abs(cos_f));
+        break;  // triangles of a group do not overlap
+      }
+    }
+  }
+  return sum / n_;
+}
+
+}  // namespace glint::render
