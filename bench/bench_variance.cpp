@@ -190,7 +190,7 @@ int main(int argc, char** argv) {
   std::string cache_path = "variance_reference.tsv", only, force_materials;
   int seeds = 24, ref_seeds = 8, threads = 2, n_random = 12;
   bool csv = false;
-  int depth = 4, pilot_spp = 4;
+  int depth = 4, pilot_spp = 16;  // the adaptive pilot: the scenario default spp
   std::string which_modes = "both";
   std::vector<std::string> custom;
   WrinkleMode wrinkles = WrinkleMode::statistical;

@@ -725,14 +725,19 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
   AreaPass pass_data;
   pass_data.n.assign(static_cast<size_t>(np), 0);
   // The first pass's budget: half by projected area (every part, lit or not, for the light it
-  // receives by interreflection), half by the guessed direct intensity.
+  // receives by interreflection), half by the guessed direct intensity. An adaptive pilot gives
+  // every visible part at least kMinPilotPerPart samples per stream: a small dark part (the
+  // boom) whose light comes by rare interreflection paths got 6, saw none of them, and was then
+  // starved by the Neyman allocation (bench_variance `random 1`).
+  constexpr double kMinPilotPerPart = 16.0;
+  const double min_per_part = settings_.target_rel_noise > 0.0 ? kMinPilotPerPart : 1.0;
   if (a_total > 0.0)
     for (int p = 0; p < np; ++p)
       if (area.area_m2(p) > 0.0) {
         const double share = guess_total > 0.0 ? 0.5 * area.area_m2(p) / a_total + 0.5 * area.guessed_intensity(p) / guess_total
                                                : area.area_m2(p) / a_total;
         pass_data.n[static_cast<size_t>(p)] =
-            static_cast<std::uint32_t>(std::max(1.0, std::ceil(n_budget * share / kReplicates)));
+            static_cast<std::uint32_t>(std::max(min_per_part, std::ceil(n_budget * share / kReplicates)));
       }
 
   RenderResult result;
@@ -788,20 +793,21 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
     }
     if (!(wsum > 0.0)) break;  // nothing lit at all: the pilot is the answer (σ = 0)
     // N from σ_rel² = (Σw)²/N (Neyman, i.i.d.) times the pilot's measured QMC gain
-    // (replicate σ² / i.i.d. σ², floored at 0.1 against a lucky pilot), with a margin kMargin
-    // = 3 on the variance (the 8-replicate σ scatters by ~27%, more where rare glint paths make
-    // the samples heavy-tailed, so aiming at the target itself would miss it on half the
-    // epochs; bench_variance: margin 2 reached ≤ 1.2% true error on 20 of 26 GOES 8 rows, 3
-    // on 22), and never fewer paths than the pilot: only the final pass makes the estimate,
-    // which must not be worse than the pilot's own.
-    constexpr double kMargin = 3.0;
+    // (replicate σ² / i.i.d. σ², floored at 0.1 against a lucky pilot), with a margin of 2 on
+    // the variance (the 8-replicate σ scatters by ~27%, so aiming at the target itself would
+    // miss it on half the epochs; with the default 16-spp pilot, margins 2 and 3 both reach
+    // ≤ 1.2% true error on 24 of 26 GOES 8 rows of bench_variance, with a 4-spp pilot 22 and
+    // 23), and never fewer paths than the pilot: only the final pass makes the estimate, which
+    // must not be worse than the pilot's own.
+    constexpr double kMargin = 2.0;
     const double gain = std::clamp(var_iid > 0.0 ? var_rep / var_iid : 1.0, 0.1, 1.0);
     double n_pilot = 0.0;
     for (int p = 0; p < np; ++p) n_pilot += static_cast<double>(pass_data.n[static_cast<size_t>(p)]) * kReplicates;
     double n_final = std::max(kMargin * gain * std::pow(wsum / settings_.target_rel_noise, 2), n_pilot);
     n_final = std::min(n_final, static_cast<double>(settings_.max_spp) * W * H);
     // Spread: 70% by Neyman, 30% as the pilot was spread (by area and guessed intensity), so a
-    // part whose pilot σ came out small by chance is not starved.
+    // part whose pilot σ came out small by chance is not starved; and no part gets fewer
+    // samples than it had in the pilot.
     std::vector<double> pilot_share(static_cast<size_t>(np), 0.0);
     for (int p = 0; p < np; ++p)
       pilot_share[static_cast<size_t>(p)] = static_cast<double>(pass_data.n[static_cast<size_t>(p)]) * kReplicates / n_pilot;
@@ -809,7 +815,7 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
       if (!(area.area_m2(p) > 0.0)) continue;
       const double share = 0.7 * w[static_cast<size_t>(p)] / wsum + 0.3 * pilot_share[static_cast<size_t>(p)];
       pass_data.n[static_cast<size_t>(p)] =
-          static_cast<std::uint32_t>(std::max(2.0, std::ceil(n_final * share / kReplicates)));
+          std::max(pass_data.n[static_cast<size_t>(p)], static_cast<std::uint32_t>(std::ceil(n_final * share / kReplicates)));
     }
   }
   if (adaptive)
