@@ -728,9 +728,12 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
   // receives by interreflection), half by the guessed direct intensity. An adaptive pilot gives
   // every visible part at least kMinPilotPerPart samples per stream: a small dark part (the
   // boom) whose light comes by rare interreflection paths got 6, saw none of them, and was then
-  // starved by the Neyman allocation (bench_variance `random 1`).
+  // starved by the Neyman allocation (bench_variance `random 1`). Never beyond max_spp.
   constexpr double kMinPilotPerPart = 16.0;
-  const double min_per_part = settings_.target_rel_noise > 0.0 ? kMinPilotPerPart : 1.0;
+  const double min_per_part =
+      settings_.target_rel_noise > 0.0
+          ? std::max(1.0, std::min(kMinPilotPerPart, std::floor(static_cast<double>(settings_.max_spp) * W * H / (np * kReplicates))))
+          : 1.0;
   if (a_total > 0.0)
     for (int p = 0; p < np; ++p)
       if (area.area_m2(p) > 0.0) {
