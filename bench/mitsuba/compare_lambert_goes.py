@@ -20,7 +20,8 @@ samples pixels where Glint samples the projected area (that is the point of the 
 Usage (from the repository root, after building bench_lambert_goes):
     python3 -m venv .venv-mitsuba && .venv-mitsuba/bin/pip install -r bench/mitsuba/requirements.txt
     .venv-mitsuba/bin/python bench/mitsuba/compare_lambert_goes.py [--build build] [--seeds 16]
-        [--views 0,1,2,3,4] [--glint-json FILE]   # FILE: a saved `bench_lambert_goes glint` output
+        [--views 0,1,2,3,4] [--glint-json FILE] [--resolution R]
+        # FILE: a saved `bench_lambert_goes glint` output; R: both frames (default 64)
 """
 import argparse
 import json
@@ -108,20 +109,23 @@ def main():
     ap.add_argument("--views", default="0,1,2,3,4")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--glint-json", help="saved output of `bench_lambert_goes glint` (else it is run)")
+    ap.add_argument("--resolution", type=int, default=64,
+                    help="pixels on the frame's longer side, both renderers (smaller: errors nearer 1%%)")
     ap.add_argument("--out", help="write both sides' figures to this JSON file")
     a = ap.parse_args()
     mi.set_variant("scalar_rgb")
     dr.set_thread_count(a.threads)
     exe = os.path.join(a.build, "bench", "bench_lambert_goes")
     scene_dir = tempfile.mkdtemp(prefix="glint_mitsuba_")
-    subprocess.run([exe, "export", scene_dir], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([exe, "export", scene_dir, "--resolution", str(a.resolution)], check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(scene_dir, "views.json")) as f:
         meta = json.load(f)
     if a.glint_json:
         with open(a.glint_json) as f:
             glint = json.load(f)
     else:
-        out = subprocess.run([exe, "glint", "--threads", str(a.threads), "--seeds", str(a.seeds)], check=True,
+        out = subprocess.run([exe, "glint", "--threads", str(a.threads), "--seeds", str(a.seeds),
+                              "--resolution", str(a.resolution)], check=True,
                              capture_output=True, text=True).stdout
         glint = json.loads(out)
     views = [int(x) for x in a.views.split(",")]
