@@ -30,6 +30,7 @@
 #include "server/cli/global_options.hpp"
 #include "server/cli/output_file.hpp"
 #include "server/pipeline/scenario_objects.hpp"
+#include "server/scenario/scenario_variant.hpp"
 #include "server/pipeline/simulation.hpp"
 #include "server/cli/render_model.hpp"
 
@@ -157,8 +158,7 @@ void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
     sc.render.engine = o.engine;
   }
   if (!o.epoch.empty()) {
-    sc.time.start = parse_iso8601_utc(o.epoch, "--epoch");
-    sc.time.offsets_s = {0.0};
+    server::restrict_to_epoch(sc, parse_iso8601_utc(o.epoch, "--epoch"), "--epoch");
   }
   std::unique_ptr<tbb::global_control> threads;
   if (o.threads > 0)
@@ -169,7 +169,7 @@ void run_scenario(const GlobalOptions& g, const RenderOptions& o) {
   server::Simulation::Frame f = sim.render_frame(0, want_images ? &images : nullptr);
   json out = summary(sc.render.engine, sc.object.model, sc.render, f.result, f.sun_dir_body, f.obs_dir_body,
                      sc.render.seed);
-  out["epoch_utc"] = format_iso8601_utc(sc.time.start);
+  out["epoch_utc"] = format_iso8601_utc(f.epoch);
   if (!o.view.empty()) {
     const OverlayText t = frame_overlay_text(sc, f);
     draw_debug_view(o, sim.model(), sim.assets()->materials, sc.render, f.pose, {f.sun_dir_body, f.obs_dir_body, std::nullopt},

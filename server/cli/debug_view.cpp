@@ -27,7 +27,7 @@ std::string fixed(double v, int digits) {
 
 OverlayText frame_overlay_text(const server::Scenario& sc, const server::Simulation::Frame& f) {
   OverlayText t;
-  t.lines = {sc.object.model + "  " + format_iso8601_utc(sc.time.start),
+  t.lines = {sc.object.model + "  " + format_iso8601_utc(f.epoch),
              "phase " + fixed(f.phase_angle_deg, 2) + " deg, range " + fixed(f.range_m / 1e3, 1) + " km",
              "attitude " + std::string(to_string(sc.attitude.model))};
   t.angles = f.angles;

@@ -256,6 +256,7 @@ Simulation::Frame Simulation::frame_of(std::size_t index, render::FrameImages* i
   f.angles = v.angles;
   f.omega_body_radps = v.attitude.omega_B_radps;
   f.range_m = v.geometry.range_m;
+  f.epoch = scenario_.time.start + t_s;
   return f;
 }
 

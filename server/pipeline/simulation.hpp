@@ -86,6 +86,7 @@ class Simulation {
     render::JointAngles angles;
     Eigen::Vector3d omega_body_radps = Eigen::Vector3d::Zero();
     double range_m = 0.0;
+    Epoch epoch;  ///< the frame's epoch (UTC)
   };
   const render::MaterialLibrary& materials() const { return assets_->materials; }
   Frame render_frame(std::size_t index, render::FrameImages* images) const;

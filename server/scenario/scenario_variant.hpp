@@ -13,4 +13,9 @@ namespace glint::server {
 /// anything else replaces), parsed again: InputError naming the field if the variant is invalid.
 Scenario derive_scenario(const Scenario& base, const nlohmann::json& merge_patch);
 
+/// The scenario at one instant (`glint render --scenario --epoch`, POST /v1/render): start_utc
+/// stays, because the attitude's initial state is given there, and the one epoch is `epoch`.
+/// InputError naming `field` if `epoch` is before start_utc.
+void restrict_to_epoch(Scenario& sc, const Epoch& epoch, const std::string& field);
+
 }  // namespace glint::server

@@ -20,6 +20,7 @@
 #include "server/cli/debug_view.hpp"
 #include "server/cli/render_model.hpp"
 #include "server/pipeline/scenario_objects.hpp"
+#include "server/scenario/scenario_variant.hpp"
 #include "server/output/lightcurve_row.hpp"
 #include "server/pipeline/simulation.hpp"
 #include "server/scenario/scenario_check.hpp"
@@ -189,8 +190,7 @@ Rendered render_scenario_view(ServiceContext& ctx, const json& body, bool with_i
     }
   }();
   if (auto epoch = r.opt_string("epoch_utc")) {
-    sc.time.start = parse_iso8601_utc(*epoch, "/epoch_utc");
-    sc.time.offsets_s = {0.0};
+    restrict_to_epoch(sc, parse_iso8601_utc(*epoch, "/epoch_utc"), "/epoch_utc");
   } else {
     sc.time.offsets_s.resize(1);
   }
@@ -206,7 +206,7 @@ Rendered render_scenario_view(ServiceContext& ctx, const json& body, bool with_i
   out.engine = sc.render.engine;
   out.settings = server::render_settings(sc.render);
   out.model = sc.object.model;
-  out.extra["epoch_utc"] = format_iso8601_utc(sc.time.start);
+  out.extra["epoch_utc"] = format_iso8601_utc(sc.time.start + sc.time.offsets_s.front());
   if (!choice.view.empty()) {
     const server::Simulation::Frame f = sim.render_frame(0, nullptr);
     out.debug = cli::draw_debug_image(choice.view, "view", sim.model(), sim.materials(), sc.render, f.pose,

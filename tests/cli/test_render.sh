@@ -58,6 +58,33 @@ done
 "$GLINT" render --scenario "$SRC/assets/scenarios/demo.json" --engine raster --view overlay --out "$TMP/sc.png" >/dev/null
 check "scenario overlay view" "[ -s $TMP/sc.png ]"
 
+# --scenario --epoch: the view the light curve has at that epoch. The tumbling attitude's
+# initial state stays at start_utc (it once moved to --epoch, so every epoch showed the first
+# attitude): the body-frame Sun and observer directions must equal simulate's row there.
+if [ -n "$PY" ]; then
+  "$PY" - "$SRC/assets/scenarios/demo.json" "$TMP/short.json" <<'PYEOF'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["time"].update(duration_s=600, cadence_s=300)
+d["render"].update(spp=2, resolution=16)
+json.dump(d, open(sys.argv[2], "w"))
+PYEOF
+  "$GLINT" simulate "$TMP/short.json" --out "$TMP/short_sim" >/dev/null 2>&1
+  "$GLINT" render --scenario "$TMP/short.json" --epoch 2005-04-20T05:10:00Z --engine raster >"$TMP/ep.json"
+  cat >"$TMP/same_view.py" <<'PYEOF'
+import csv, json, sys
+r = json.load(open(sys.argv[2]))
+row = list(csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith("#")))[2]
+assert row["epoch_utc"].startswith("2005-04-20T05:10:00") and r["epoch_utc"].startswith("2005-04-20T05:10:00")
+for k in ("sun", "obs"):
+    v = [float(row[k + "_dir_body_" + c]) for c in "xyz"]
+    assert max(abs(a - b) for a, b in zip(v, r[k + "_dir_body"])) < 1e-9, (k, v, r[k + "_dir_body"])
+PYEOF
+  check "render --epoch = simulate's view at that epoch" "\"$PY\" $TMP/same_view.py $TMP/short_sim/lightcurve.csv $TMP/ep.json"
+  bad_epoch=$("$GLINT" render --scenario "$TMP/short.json" --epoch 2005-04-20T04:00:00Z 2>&1 >/dev/null; echo "rc=$?")
+  check "render --epoch before start_utc → exit 2 naming --epoch" "grep -q 'rc=2' <<<\"\$bad_epoch\" && grep -q -- '--epoch' <<<\"\$bad_epoch\""
+fi
+
 bad() {  # name, expected flag in message, args...
   local name="$1" flag="$2"; shift 2
   "$GLINT" render "$@" >/dev/null 2>"$TMP/err"; local rc=$?

@@ -173,6 +173,19 @@ def test_render_images_and_scenario(shared_server, client):
         assert err(r)["field"] == field
 
 
+def test_render_epoch_is_the_light_curves_view(client, done_job):
+    # The tumbling attitude's initial state stays at start_utc: a render at an epoch sees what
+    # the light curve saw there (it once re-based start_utc, so every epoch showed the first).
+    a = client.lightcurve_arrays(done_job["job"]["id"])
+    out = client.render(scenario=small_scenario(), epoch_utc="2005-04-20T05:00:40Z")
+    k = int(np.argmin(np.abs(np.asarray(a["t_s"]) - 40.0)))
+    for name in ("sun", "obs"):
+        want = [a[f"{name}_dir_body_{c}"][k] for c in "xyz"]
+        assert out[f"{name}_dir_body"] == pytest.approx(want, abs=1e-9), name
+    r = client.session.post(client.url + "/v1/render", json={"scenario": small_scenario(), "epoch_utc": "2005-04-20T04:00:00Z"})
+    assert r.status_code == 400 and err(r)["field"] == "/epoch_utc"
+
+
 def test_render_raster_engine_and_views(shared_server, client, tmp_path):
     # engine=raster: the factory's raster engine, the same intensities as `glint render --engine raster`.
     out = client.render(engine="raster", **RENDER)
