@@ -245,8 +245,11 @@ void PathTracer::collect_mirror_planes() {
     for (size_t i = 0; i < pt.prim.size(); ++i) {
       const MaterialInstance& m = materials_[scene_.parts()[p].triangles[pt.prim[i]].material];
       if (!m.mirror) continue;
-      // The reflected direction spreads ~2/√N about the mirror direction for a lobe (n·h)^N.
-      const double half_angle = kSunAngularRadiusRad + 3.0 / std::sqrt(m.lobe_exponent);
+      // A lobe (n·h)^N ≈ exp(−N θ_h²/2) spreads the half vector by σ_h = 1/√N and the
+      // reflected direction by 2σ_h: the cone holds 3σ of it, 6/√N. (It was 3/√N, 1.5σ: a
+      // third of the lobe's light was left to chance, and Sun → cover glass → bus → observer
+      // paths outside the cone made bench_variance `random 3` 6.5% off at 16 spp, now 1.6%.)
+      const double half_angle = kSunAngularRadiusRad + 6.0 / std::sqrt(m.lobe_exponent);
       const Eigen::Vector3d n = pt.normal[i].cast<double>().normalized();
       auto g = std::find_if(groups.begin(), groups.end(),
                             [&](const Group& x) { return x.part == static_cast<int>(p) && x.n.dot(n) > 0.99999; });
