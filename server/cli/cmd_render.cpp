@@ -243,7 +243,7 @@ Command add_render_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--engine", o->engine, "Rendering engine (" + engines + "; default pathtrace, or the scenario's)");
   auto* scen = cmd->add_option("--scenario", o->scenario, "Render the view a scenario sees (instead of --model/--sun-dir/--obs-dir)")
                    ->check(CLI::ExistingFile);
-  cmd->add_option("--epoch", o->epoch, "With --scenario: ISO-8601 UTC instant (default: the scenario's first epoch)");
+  cmd->add_option("--epoch", o->epoch, "With --scenario: ISO-8601 UTC instant within the scenario's timeline (default: its first epoch)");
   auto* model = cmd->add_option("--model", o->model, "Model name (assets/models/NAME) or builtin:sphere|plate|cube|vgroove|mirror_sphere");
   auto* sun = cmd->add_option("--sun-dir", o->sun_dir, "Direction to the Sun, body frame, x,y,z");
   auto* obs = cmd->add_option("--obs-dir", o->obs_dir, "Direction to the observer, body frame, x,y,z");

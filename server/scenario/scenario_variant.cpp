@@ -12,11 +12,14 @@ Scenario derive_scenario(const Scenario& base, const nlohmann::json& merge_patch
 }
 
 void restrict_to_epoch(Scenario& sc, const Epoch& epoch, const std::string& field) {
-  const double offset_s = epoch - sc.time.start;
-  if (offset_s < 0.0)
+  // Within the scenario's own timeline: the attitude's initial state is given at start_utc, and
+  // a numerical attitude integrates from there, so an epoch years later would run for hours.
+  const double offset_s = epoch - sc.time.start, end_s = sc.time.offsets_s.empty() ? 0.0 : sc.time.offsets_s.back();
+  if (!(offset_s >= 0.0 && offset_s <= end_s))
     throw InputError(ErrorCode::out_of_range, field,
-                     "must not be before the scenario's start_utc " + format_iso8601_utc(sc.time.start) +
-                         " (the attitude's initial state is given there), got " + format_iso8601_utc(epoch));
+                     "must lie within the scenario's timeline " + format_iso8601_utc(sc.time.start) + " to " +
+                         format_iso8601_utc(sc.time.start + end_s) + " (the attitude's initial state is given at start_utc), got " +
+                         format_iso8601_utc(epoch));
   sc.time.offsets_s = {offset_s};
 }
 

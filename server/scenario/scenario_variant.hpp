@@ -15,7 +15,7 @@ Scenario derive_scenario(const Scenario& base, const nlohmann::json& merge_patch
 
 /// The scenario at one instant (`glint render --scenario --epoch`, POST /v1/render): start_utc
 /// stays, because the attitude's initial state is given there, and the one epoch is `epoch`.
-/// InputError naming `field` if `epoch` is before start_utc.
+/// InputError naming `field` unless `epoch` lies within the scenario's timeline.
 void restrict_to_epoch(Scenario& sc, const Epoch& epoch, const std::string& field);
 
 }  // namespace glint::server

@@ -81,8 +81,10 @@ for k in ("sun", "obs"):
     assert max(abs(a - b) for a, b in zip(v, r[k + "_dir_body"])) < 1e-9, (k, v, r[k + "_dir_body"])
 PYEOF
   check "render --epoch = simulate's view at that epoch" "\"$PY\" $TMP/same_view.py $TMP/short_sim/lightcurve.csv $TMP/ep.json"
-  bad_epoch=$("$GLINT" render --scenario "$TMP/short.json" --epoch 2005-04-20T04:00:00Z 2>&1 >/dev/null; echo "rc=$?")
-  check "render --epoch before start_utc → exit 2 naming --epoch" "grep -q 'rc=2' <<<\"\$bad_epoch\" && grep -q -- '--epoch' <<<\"\$bad_epoch\""
+  for e in 2005-04-20T04:00:00Z 2095-04-20T05:00:00Z; do  # before start_utc; far past the end
+    bad_epoch=$("$GLINT" render --scenario "$TMP/short.json" --epoch $e 2>&1 >/dev/null; echo "rc=$?")
+    check "render --epoch $e outside the timeline → exit 2 naming --epoch" "grep -q 'rc=2' <<<\"\$bad_epoch\" && grep -q -- '--epoch' <<<\"\$bad_epoch\""
+  done
 fi
 
 bad() {  # name, expected flag in message, args...

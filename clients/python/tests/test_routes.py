@@ -182,8 +182,9 @@ def test_render_epoch_is_the_light_curves_view(client, done_job):
     for name in ("sun", "obs"):
         want = [a[f"{name}_dir_body_{c}"][k] for c in "xyz"]
         assert out[f"{name}_dir_body"] == pytest.approx(want, abs=1e-9), name
-    r = client.session.post(client.url + "/v1/render", json={"scenario": small_scenario(), "epoch_utc": "2005-04-20T04:00:00Z"})
-    assert r.status_code == 400 and err(r)["field"] == "/epoch_utc"
+    for epoch in ("2005-04-20T04:00:00Z", "2095-04-20T05:00:00Z"):  # before start_utc; far past the end
+        r = client.session.post(client.url + "/v1/render", json={"scenario": small_scenario(), "epoch_utc": epoch})
+        assert r.status_code == 400 and err(r)["field"] == "/epoch_utc", epoch
 
 
 def test_render_raster_engine_and_views(shared_server, client, tmp_path):
