@@ -165,7 +165,6 @@ namespace {
 
 using path_tracer_detail::Hit;
 using path_tracer_detail::kMaxMirrors;
-using path_tracer_detail::kMirrorGuideShare;
 
 inline RTCRay make_ray(const Vec3& o, const Vec3& d) {
   RTCRay r;
