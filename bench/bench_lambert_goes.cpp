@@ -7,6 +7,7 @@
 //       writes DIR/part_<i>.ply (body-frame triangles, vertex normals where the model has them)
 //       and DIR/views.json (per view: Sun and observer directions, Glint's orthographic frame)
 //   bench_lambert_goes [glint] [--seeds N] [--ref-seeds R] [--threads T] [--resolution R] [--spp a,b,..]
+//                      [--depth D] [--views 0,3]
 //       per view: an unbiased reference (mean of R renders at res 128 spp 256, seeds disjoint
 //       from the judged ones), then per spp the true rms relative error over N seeds, the mean
 //       render time and the time to a true 1% (t × (err/1%)², reference noise removed). JSON.
@@ -106,16 +107,18 @@ int do_export(const std::string& dir, int resolution) {
   return 0;
 }
 
-int do_glint(int seeds, int ref_seeds, int resolution, const std::vector<int>& spps) {
+int do_glint(int seeds, int ref_seeds, int resolution, int depth, const std::string& only_views, const std::vector<int>& spps) {
   const Model model = resolve_model(GLINT_ASSETS_DIR, "goes8", "model");
   const Pose pose = pose_model(model);
   const MaterialLibrary lib = lambert_library(model);
   RenderSettings base;
   base.bands = {"V"};
-  base.max_depth = 4;
+  base.max_depth = depth;
   std::printf("{\"renderer\": \"glint\", \"views\": [\n");
   const auto vs = views();
+  bool first = true;
   for (size_t i = 0; i < vs.size(); ++i) {
+    if (!only_views.empty() && only_views.find(std::to_string(i)) == std::string::npos) continue;
     const ViewGeometry view{vs[i].sun.normalized(), vs[i].obs.normalized(), std::nullopt};
     RenderSettings rs = base;
     rs.resolution = 128, rs.spp = 256;
@@ -127,7 +130,9 @@ int do_glint(int seeds, int ref_seeds, int resolution, const std::vector<int>& s
     }
     const double ref = s1 / ref_seeds;
     const double ref_rel_se = std::sqrt(std::max(0.0, s2 / ref_seeds - ref * ref) / (ref_seeds - 1)) / ref;
-    std::printf("  {\"view\": %zu, \"reference_m2\": %.10g, \"reference_rel_se\": %.3g, \"runs\": [", i, ref, ref_rel_se);
+    std::printf("%s  {\"view\": %zu, \"reference_m2\": %.10g, \"reference_rel_se\": %.3g, \"runs\": [", first ? "" : ",\n", i,
+                ref, ref_rel_se);
+    first = false;
     for (size_t k = 0; k < spps.size(); ++k) {
       RenderSettings s = base;
       s.resolution = resolution, s.spp = spps[k];
@@ -144,10 +149,10 @@ int do_glint(int seeds, int ref_seeds, int resolution, const std::vector<int>& s
       std::printf("%s{\"spp\": %d, \"true_rel_err\": %.5g, \"ms\": %.4g, \"time_to_1pct_ms\": %.4g}", k ? ", " : "",
                   spps[k], err, ms, ms * std::pow(err / 0.01, 2));
     }
-    std::printf("]}%s\n", i + 1 < vs.size() ? "," : "");
+    std::printf("]}");
     std::fflush(stdout);
   }
-  std::printf("]}\n");
+  std::printf("\n]}\n");
   return 0;
 }
 
@@ -167,7 +172,8 @@ int main(int argc, char** argv) {
     if (argc < 3) return 2;
     dir = argv[2], i0 = 3;
   }
-  int seeds = 24, ref_seeds = 8, threads = 2, resolution = 64;
+  int seeds = 24, ref_seeds = 8, threads = 2, resolution = 64, depth = 4;
+  std::string only_views;  // e.g. "0,3": these views only (their indices stay as in views())
   std::vector<int> spps{2, 4, 16};
   for (int i = i0; i < argc; ++i) {
     const std::string a = argv[i];
@@ -176,6 +182,8 @@ int main(int argc, char** argv) {
     else if (a == "--ref-seeds") ref_seeds = std::stoi(next());
     else if (a == "--threads") threads = std::stoi(next());
     else if (a == "--resolution") resolution = std::stoi(next());
+    else if (a == "--depth") depth = std::stoi(next());
+    else if (a == "--views") only_views = next();
     else if (a == "--spp") {
       spps.clear();
       std::stringstream ss(next());
@@ -187,7 +195,7 @@ int main(int argc, char** argv) {
   }
   tbb::global_control gc(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
   if (cmd == "export") return do_export(dir, resolution);
-  if (cmd == "glint") return do_glint(seeds, ref_seeds, resolution, spps);
+  if (cmd == "glint") return do_glint(seeds, ref_seeds, resolution, depth, only_views, spps);
   std::fprintf(stderr, "unknown command %s\n", cmd.c_str());
   return 2;
 }

@@ -11,7 +11,8 @@ For each renderer and view: an unbiased reference (the mean of many high-sample 
 seeds disjoint from the judged ones), then for each judged setting the true rms relative error
 over N seeds (reference noise removed), the mean render time, and the time to a true 1%,
 t x (err / 1%)^2. Mitsuba is run with scalar_rgb and every sampler it has; its best setting
-per view is compared with Glint's best. A benchmark, not a test: figures only.
+per view is compared with Glint's best. Also printed: the time at which each side reaches a true
+1%, interpolated between the two measured budgets that bracket it (no extrapolation). A benchmark, not a test: figures only.
 
 Mitsuba differs from Glint in two ways that do not matter here: its Sun is a directional
 (point) light, Glint's a 0.27 deg disk (for Lambertian surfaces only penumbrae differ), and it
@@ -136,7 +137,7 @@ def main():
     for i in views:
         view = meta["views"][i]
         m = mitsuba_view(scene_dir, meta, view, a.seeds, a.ref_seeds, a.ref_spp, judged)
-        g = glint["views"][i]
+        g = next(v for v in glint["views"] if v["view"] == i)
         gb = min(g["runs"], key=lambda r: r["time_to_1pct_ms"])
         mb = min(m["runs"], key=lambda r: r["time_to_1pct_ms"])
         diff = 100 * (g["reference_m2"] / m["reference_m2"] - 1)
@@ -150,6 +151,26 @@ def main():
     def best(runs):
         return min(x["time_to_1pct_ms"] for x in runs)
 
+    def interpolated(runs):
+        """The time at which a series (one sampler) reaches a true 1%: log-log interpolation
+        between the two budgets that bracket it; no extrapolation. A series whose smallest
+        budget is already below 1% gives that budget's time, flagged as an upper bound."""
+        series = {}
+        for x in runs:
+            series.setdefault(x.get("sampler", "glint"), []).append(x)
+        out = []
+        for name, xs in series.items():
+            xs = sorted(xs, key=lambda x: x["ms"])
+            if xs[0]["true_rel_err"] <= 0.01:
+                out.append((xs[0]["ms"], True, name))
+                continue
+            for a, b in zip(xs, xs[1:]):
+                if a["true_rel_err"] > 0.01 >= b["true_rel_err"] and b["true_rel_err"] > 0:
+                    f = math.log(a["true_rel_err"] / 0.01) / math.log(a["true_rel_err"] / b["true_rel_err"])
+                    out.append((math.exp(math.log(a["ms"]) + f * math.log(b["ms"] / a["ms"])), False, name))
+                    break
+        return min(out) if out else (float("nan"), False, "none")
+
     def direct(runs):  # the cheapest measured setting whose true error is <= 1% (no extrapolation)
         ok = [x["ms"] for x in runs if x["true_rel_err"] <= 0.01]
         return min(ok) if ok else float("nan")
@@ -160,6 +181,11 @@ def main():
     print("cheapest measured render with a true error <= 1% (ms): " + ", ".join(
         f"view {r['view']}: glint {direct(r['glint']['runs']):.2f} / mitsuba {direct(r['mitsuba']['runs']):.2f}"
         for r in result))
+    print("time to a true 1% interpolated between measured budgets (ms; '<=' the smallest budget was already "
+          "below 1%): " + ", ".join(
+        f"view {r['view']}: glint {'<=' if gi[1] else ''}{gi[0]:.3f} / mitsuba {'<=' if mi_[1] else ''}{mi_[0]:.3f} "
+        f"({mi_[2]}) = {gi[0] / mi_[0]:.2f}"
+        for r in result for gi, mi_ in [(interpolated(r["glint"]["runs"]), interpolated(r["mitsuba"]["runs"]))]))
     if a.out:
         with open(a.out, "w") as f:
             json.dump(result, f, indent=1)
