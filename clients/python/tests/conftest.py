@@ -121,6 +121,17 @@ def small_scenario(duration_s=60, cadence_s=5, resolution=32, spp=4, **outputs):
     return s
 
 
+def wait_state(c, jid, states, timeout=120):
+    """Poll job `jid` through client `c` until its state is one of `states`."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        j = c.job(jid)
+        if j["state"] in states:
+            return j
+        time.sleep(0.05)
+    raise AssertionError(f"job {jid} not in {states} after {timeout} s: {c.job(jid)}")
+
+
 def run_cli(*args, check=True):
     p = subprocess.run([GLINT_BIN, "--quiet", "--assets", ASSETS] + list(args), capture_output=True, text=True, timeout=300)
     if check and p.returncode != 0:

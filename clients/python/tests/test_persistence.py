@@ -6,20 +6,10 @@ import time
 
 import requests
 
-from conftest import Server, small_scenario
+from conftest import Server, small_scenario, wait_state
 from glint_client import GlintClient
 
 LONG = dict(duration_s=600, cadence_s=1, resolution=48, spp=8)  # a few seconds of work
-
-
-def wait_state(c, jid, states, timeout=120):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        j = c.job(jid)
-        if j["state"] in states:
-            return j
-        time.sleep(0.05)
-    raise AssertionError(f"job {jid} not in {states} after {timeout} s: {c.job(jid)}")
 
 
 def test_sigkill_mid_job(tmp_path):

@@ -9,7 +9,7 @@ import time
 import pytest
 import requests
 
-from conftest import Server, run_cli, small_survey
+from conftest import Server, run_cli, small_survey, wait_state
 from glint_client import GlintClient, GlintError
 
 FILES = ("survey.csv", "survey.json", "histogram_dominant.csv", "histogram_dominant.png",
@@ -99,16 +99,6 @@ def test_survey_refusals(shared_server, tmp_path):
     assert r.status_code == 400 and err(r)["field"] == "file"
     r = requests.get(base + "0" * 32 + "?format=xml")
     assert r.status_code == 400 and err(r)["field"] == "format"
-
-
-def wait_state(c, jid, states, timeout=120):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        j = c.job(jid)
-        if j["state"] in states:
-            return j
-        time.sleep(0.05)
-    raise AssertionError(f"job {jid} not in {states} after {timeout} s: {c.job(jid)}")
 
 
 def test_survey_cancel_and_not_done(make_server):
