@@ -1,10 +1,10 @@
 #include "server/cli/debug_view.hpp"
 
 #include <chrono>
-#include <cstdio>
 
 #include "dynamics/core/error.hpp"
 #include "dynamics/time/epoch.hpp"
+#include "dynamics/util/format_number.hpp"
 #include "renderer/model/mass_properties.hpp"
 #if GLINT_HAVE_RASTER
 #include "renderer/raster/raster_module.hpp"
@@ -13,22 +13,12 @@
 namespace glint::cli {
 
 namespace {
-std::string sci(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
-std::string fixed(double v, int digits) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
 }  // namespace
 
 OverlayText frame_overlay_text(const server::Scenario& sc, const server::Simulation::Frame& f) {
   OverlayText t;
   t.lines = {sc.object.model + "  " + format_iso8601_utc(f.epoch),
-             "phase " + fixed(f.phase_angle_deg, 2) + " deg, range " + fixed(f.range_m / 1e3, 1) + " km",
+             "phase " + format_fixed(f.phase_angle_deg, 2) + " deg, range " + format_fixed(f.range_m / 1e3, 1) + " km",
              "attitude " + std::string(to_string(sc.attitude.model))};
   t.angles = f.angles;
   t.omega_body_radps = f.omega_body_radps;
@@ -37,7 +27,7 @@ OverlayText frame_overlay_text(const server::Scenario& sc, const server::Simulat
 
 OverlayText model_overlay_text(const std::string& model, double phase_angle_deg, const render::JointAngles& angles) {
   OverlayText t;
-  t.lines = {model, "phase " + fixed(phase_angle_deg, 2) + " deg"};
+  t.lines = {model, "phase " + format_fixed(phase_angle_deg, 2) + " deg"};
   t.angles = angles;
   return t;
 }
@@ -82,7 +72,7 @@ DebugImage draw_debug_image(const std::string& view_name, const std::string& fie
   OverlayInfo info;
   info.text = text.lines;
   for (size_t b = 0; b < s.bands.size(); ++b)
-    info.text.push_back("I_" + s.bands[b] + " = " + sci(out.raster.bands[b].intensity_m2) + " m^2 (raster)");
+    info.text.push_back("I_" + s.bands[b] + " = " + format_g(out.raster.bands[b].intensity_m2, 4) + " m^2 (raster)");
   if (!model.parts.empty() && model.mass.mass_kg > 0.0) {
     const MassState ms = mass_properties_at(model, text.angles.empty() ? JointAngles{} : text.angles);
     info.principal_axes = ms.body_from_principal;
@@ -92,7 +82,7 @@ DebugImage draw_debug_image(const std::string& view_name, const std::string& fie
       info.h_body = h.normalized();
       const double hn = h.norm(), w = text.omega_body_radps->norm();
       const double id = hn * hn / (2.0 * 0.5 * text.omega_body_radps->dot(ms.inertia_body_kgm2 * *text.omega_body_radps));
-      info.text.push_back("|H| = " + sci(hn) + " kg m^2/s, |w| = " + sci(w) + " rad/s, I_d = " + sci(id) + " kg m^2");
+      info.text.push_back("|H| = " + format_g(hn, 4) + " kg m^2/s, |w| = " + format_g(w, 4) + " rad/s, I_d = " + format_g(id, 4) + " kg m^2");
     }
   }
   const auto t0 = std::chrono::steady_clock::now();

@@ -11,6 +11,7 @@
 #include "dynamics/attitude/rigid_body.hpp"
 #include "dynamics/attitude/tumbling_elements.hpp"
 #include "dynamics/core/error.hpp"
+#include "dynamics/util/format_number.hpp"
 #include "dynamics/util/temp_files.hpp"
 #include "renderer/film/image_io.hpp"
 #include "renderer/model/mass_properties.hpp"
@@ -22,18 +23,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string fixed(double v, int digits) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
-
-std::string sci(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
-
 // The row's extra column `name` (the pipeline's layout), NaN if absent.
 double extra(const Simulation& sim, const LightCurveRow& row, const std::string& name) {
   const auto& cols = sim.layout().extra_columns;
@@ -43,23 +32,23 @@ double extra(const Simulation& sim, const LightCurveRow& row, const std::string&
 }
 
 // A period, "-" where the column has none (not finite).
-std::string period(double p_s) { return std::isfinite(p_s) ? fixed(p_s, 1) + " s" : "-"; }
+std::string period(double p_s) { return std::isfinite(p_s) ? format_fixed(p_s, 1) + " s" : "-"; }
 
 }  // namespace
 
 std::vector<std::string> overlay_text(const Simulation& sim, const LightCurveRow& row) {
   std::vector<std::string> t;
   t.push_back(sim.model().name + "  " + format_iso8601_utc(row.epoch, 3) + "  (epoch " + std::to_string(row.index) + ")");
-  t.push_back("phase " + fixed(row.phase_angle_deg, 2) + " deg, range " + fixed(row.range_m / 1e3, 1) + " km");
+  t.push_back("phase " + format_fixed(row.phase_angle_deg, 2) + " deg, range " + format_fixed(row.range_m / 1e3, 1) + " km");
   std::string mags;
   for (size_t b = 0; b < row.bands.size() && b < sim.layout().bands.size(); ++b) {
     const BandSample& s = row.bands[b];
     mags += (mags.empty() ? "" : ", ") + sim.layout().bands[b] + " = " +
-            (s.mag ? fixed(*s.mag, 3) + (s.mag_sigma ? " +- " + fixed(*s.mag_sigma, 3) : std::string()) : std::string("none"));
+            (s.mag ? format_fixed(*s.mag, 3) + (s.mag_sigma ? " +- " + format_fixed(*s.mag_sigma, 3) : std::string()) : std::string("none"));
   }
   t.push_back(mags + " mag");
   const Eigen::Vector3d w(row.omega_body_rad_s[0], row.omega_body_rad_s[1], row.omega_body_rad_s[2]);
-  t.push_back("I_d = " + sci(extra(sim, row, "id_kgm2")) + " kg m^2, mode " + to_string(classify_spin(sim.body(), w)));
+  t.push_back("I_d = " + format_g(extra(sim, row, "id_kgm2"), 4) + " kg m^2, mode " + to_string(classify_spin(sim.body(), w)));
   t.push_back("P_phi = " + period(extra(sim, row, "p_phi_s")) + ", P_psi = " + period(extra(sim, row, "p_psi_s")));
   return t;
 }

@@ -1,18 +1,11 @@
 #include "server/service/metrics.hpp"
 
-#include <cstdio>
 #include <sstream>
 
+#include "dynamics/util/format_number.hpp"
 
 namespace glint::service {
 
-namespace {
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.9g", v);
-  return b;
-}
-}  // namespace
 
 void Metrics::count_request(const std::string& method, const std::string& route, int status) {
   std::lock_guard<std::mutex> lk(mu_);
@@ -40,10 +33,10 @@ std::string Metrics::text() const {
        "# TYPE glint_compute_seconds histogram\n";
   for (const auto& [kind, h] : compute_) {
     for (std::size_t i = 0; i < kBuckets.size(); ++i)
-      o << "glint_compute_seconds_bucket{kind=\"" << kind << "\",le=\"" << num(kBuckets[i])
+      o << "glint_compute_seconds_bucket{kind=\"" << kind << "\",le=\"" << format_g(kBuckets[i], 9)
         << "\"} " << h.le[i] << "\n";
     o << "glint_compute_seconds_bucket{kind=\"" << kind << "\",le=\"+Inf\"} " << h.count << "\n";
-    o << "glint_compute_seconds_sum{kind=\"" << kind << "\"} " << num(h.sum) << "\n";
+    o << "glint_compute_seconds_sum{kind=\"" << kind << "\"} " << format_g(h.sum, 9) << "\n";
     o << "glint_compute_seconds_count{kind=\"" << kind << "\"} " << h.count << "\n";
   }
   return o.str();
