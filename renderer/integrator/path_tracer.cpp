@@ -386,7 +386,49 @@ Spectrum wrinkle_averaged_brdf_cos(const Interaction& it, const Vec3& wi, const 
   return sum * static_cast<float>(1.0 / points);
 }
 
+// A fixed stand-in for the density of BRDF sampling at a wrinkled point, marginalised over the
+// field's normals: the lobe (n·h)^N about one normal, convolved with the slope law about the
+// unperturbed normal n0, is close to a Gaussian in the half vector of per-axis variance
+// 1/N + σ_s²; plus 5% cosine-weighted so it never vanishes. Only the MIS weights of
+// wrinkled_continuation_weight use it, and they sum to one whatever it is: it sets how well
+// the techniques are combined, not the mean.
+double wrinkled_brdf_pdf_proxy(const Interaction& it, const Vec3& wi) {
+  const Vec3& n0 = it.wrinkle_axes.z;
+  const double cos_i = n0.dot(wi);
+  const double diffuse = std::max(0.0, cos_i) * kInvPi;
+  if (!(it.lobe_exponent > 0.0)) return diffuse;
+  const Vec3 h = (it.wo + wi).normalized();
+  const double var = 1.0 / it.lobe_exponent + it.wrinkles->rms_slope * it.wrinkles->rms_slope;
+  const double th = std::acos(std::clamp(h.dot(n0), -1.0, 1.0));
+  const double lobe = std::exp(-0.5 * th * th / var) / (2.0 * kPi * var) / (4.0 * std::max(1e-9, std::abs(it.wo.dot(h))));
+  return 0.95 * lobe + 0.05 * diffuse;
+}
+
 }  // namespace
+
+// The continuation's path-weight factor at a wrinkled point (statistical wrinkles). The
+// surface's BRDF there is the field's average f̄ = E_n[f(n)] (wrinkle_averaged_brdf_cos), and
+// a direction toward a mirror image or a glint face must be weighed by f̄, not by f at the
+// point's one drawn normal: that f is a narrow lobe about a random normal, so a guided
+// direction met it one time in hundreds with a huge weight (Sun → cover glass → bus →
+// observer, docs/renderer.md). One-sample MIS with fixed weights w_t = c_t p_t / Σ c_k p_k
+// (the BRDF technique's density replaced by wrinkled_brdf_pdf_proxy, which is deterministic):
+// a guided direction weighs f̄ cos / Σ c_k p_k (f̄ by the 8-normal lattice); a BRDF-sampled one
+// f cos · p̃ / (Σ c_k p_k · p(wi | drawn normal)). Each technique is unbiased for its w_t-share
+// and the w_t sum to one, so the estimate is unbiased.
+Spectrum PathTracer::wrinkled_continuation_weight(const EpochContext& ctx, const Interaction& it, const Vec3& wi_l,
+                                                  const Vec3& wi, bool brdf_sampled) const {
+  const double p_proxy = wrinkled_brdf_pdf_proxy(it, wi);
+  const double denom = ctx.continuation_pdf(p_proxy, wi, it.p_off);
+  if (!(denom > 0.0)) return Spectrum();
+  if (!brdf_sampled) return wrinkle_averaged_brdf_cos(it, wi, wi) * static_cast<float>(1.0 / denom);
+  if (!(wi_l.z() > 0.0)) return Spectrum();
+  double pdf_b = 0.0;
+  const Spectrum f = it.bxdf->f_pdf(it.wo_l, wi_l, pdf_b);
+  if (!(pdf_b > 0.0) || f.is_black()) return Spectrum();
+  // (with no guided technique at this epoch p_proxy / denom = 1: plain BRDF sampling)
+  return f * static_cast<float>(wi_l.z() * p_proxy / (denom * pdf_b));
+}
 
 Spectrum PathTracer::sample_ld_sun(const EpochContext& ctx, const Interaction& it, const Spectrum& beta,
                                    const Sample2& u, std::uint64_t& rays) const {
@@ -464,12 +506,13 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     if (um.x < sh.cones) {
       const int k = std::min(ctx.n_mirrors - 1, static_cast<int>(um.y * ctx.n_mirrors));
       wi_l = it.frame.to_local(ctx.mirrors[static_cast<size_t>(k)].sample(ub.x, ub.y));
-      if (!(wi_l->z() > 0.0)) break;
+      // (at a wrinkled point other normals of the field reflect into it: see below)
+      if (!it.wrinkles && !(wi_l->z() > 0.0)) break;
     } else if (um.x < sh.cones + sh.glints) {
       Vec3 d;
       if (!ctx.glints.sample(it.p_off, um.y, ub.x, ub.y, d)) break;
       wi_l = it.frame.to_local(d);
-      if (!(wi_l->z() > 0.0)) break;
+      if (!it.wrinkles && !(wi_l->z() > 0.0)) break;
     } else {
       wi_l = bxdf.sample_wi(it.wo_l, ur.x, ub.x, ub.y);
       if (!wi_l) break;
@@ -479,17 +522,23 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     // Only the direct Sun along the last vertex's ray still counts: evaluate f only then.
     const bool last = depth + 1 >= ctx.max_depth;
     if (last && (it.wrinkles || !ctx.sun.contains(wi))) break;
-    double pdf_b = 0.0;
-    const Spectrum f = bxdf.f_pdf(it.wo_l, *wi_l, pdf_b);
-    prev_pdf = ctx.continuation_pdf(pdf_b, wi, it.p_off);
-    if (!(prev_pdf > 0.0) || f.is_black()) break;
-    if (last) {
-      ++rays;
-      if (!occluded(ctx.scene, it.p_off, wi))
-        L += beta * f * static_cast<float>(wi_l->z() / prev_pdf * ctx.sun_radiance * power_heuristic(prev_pdf, ctx.sun.pdf));
-      break;
+    if (it.wrinkles) {
+      const Spectrum w = wrinkled_continuation_weight(ctx, it, *wi_l, wi, um.x >= sh.cones + sh.glints);
+      if (w.is_black()) break;
+      beta *= w;
+    } else {
+      double pdf_b = 0.0;
+      const Spectrum f = bxdf.f_pdf(it.wo_l, *wi_l, pdf_b);
+      prev_pdf = ctx.continuation_pdf(pdf_b, wi, it.p_off);
+      if (!(prev_pdf > 0.0) || f.is_black()) break;
+      if (last) {
+        ++rays;
+        if (!occluded(ctx.scene, it.p_off, wi))
+          L += beta * f * static_cast<float>(wi_l->z() / prev_pdf * ctx.sun_radiance * power_heuristic(prev_pdf, ctx.sun.pdf));
+        break;
+      }
+      beta *= f * static_cast<float>(wi_l->z() / prev_pdf);
     }
-    beta *= f * static_cast<float>(wi_l->z() / prev_pdf);
     org = it.p_off;
     dir = wi;
     ++rays;

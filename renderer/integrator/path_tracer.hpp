@@ -73,6 +73,10 @@ class PathTracer final : public RenderEngine {
                          std::uint64_t& rays) const;
   Spectrum sample_ld_earth(const EpochContext& ctx, const Interaction& it, const Spectrum& beta, const Sample2& u,
                            std::uint64_t& rays) const;
+  /// The path-weight factor of a continuation along wi from a point with statistical
+  /// wrinkles (f̄ cos / pdf under one-sample MIS; see path_tracer.cpp).
+  Spectrum wrinkled_continuation_weight(const EpochContext& ctx, const Interaction& it, const Vec3& wi_l, const Vec3& wi,
+                                        bool brdf_sampled) const;
   /// One pass of projected-area sampling (projected_area.hpp): pass.n[part] samples per
   /// replicate stream of each part, scrambled by (seed, epoch, part, replicate, pass), in
   /// parallel chunks reduced in a fixed order.

@@ -11,6 +11,7 @@
 #include "renderer/integrator/render_engine.hpp"
 #include "renderer/model/articulation.hpp"
 #include "renderer/material/ashikhmin_shirley.hpp"
+#include "closed_forms.hpp"
 #include "scene_builders.hpp"
 
 using namespace glint::render;
@@ -81,25 +82,6 @@ TEST_CASE("Lambertian plate: I = ρ A cosθ_i cosθ_o / π within 0.5%", "[rende
   // seen from behind, a one-sided plate is black
   const RenderResult back = engine->render(pose, {dir_deg(20, 0), dir_deg(150, 0), std::nullopt}, 0, nullptr);
   CHECK(back.bands[0].intensity_m2 == 0.0);
-}
-
-// Directional albedo of the near-mirror BRDF at incidence θ by quadrature over the half
-// vector around the mirror direction (independent of the BxDF's sampling routine).
-double mirror_albedo(const AshikhminShirley& m, double theta, double n_exp) {
-  const Vec3 wo(std::sin(theta), 0, std::cos(theta));
-  const double width = 8.0 / std::sqrt(n_exp);  // the lobe falls as cos^n θ_h ≈ exp(−n θ_h²/2)
-  const int nr = 400, nphi = 256;
-  double acc = 0.0;
-  for (int i = 0; i < nr; ++i)
-    for (int j = 0; j < nphi; ++j) {
-      const double th = (i + 0.5) / nr * width, ph = (j + 0.5) / nphi * 2 * M_PI;
-      const Vec3 h(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
-      const Vec3 wi = -wo + 2 * wo.dot(h) * h;
-      if (wi.z() <= 0) continue;
-      // dω_i = 4 (wo·h) dω_h, dω_h = sin θ_h dθ_h dφ
-      acc += m.f(wo, wi)[0] * wi.z() * 4 * wo.dot(h) * std::sin(th) * (width / nr) * (2 * M_PI / nphi);
-    }
-  return acc;
 }
 
 TEST_CASE("near-mirror sphere: I = R²/4 within 1% for phase 20–120°", "[render]") {
