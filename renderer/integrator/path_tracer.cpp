@@ -10,7 +10,6 @@
 #include "dynamics/core/error.hpp"
 #include "renderer/integrator/camera.hpp"
 #include "renderer/material/wrinkle_slopes.hpp"
-#include "renderer/sampling/mirror_image_sampler.hpp"
 #include "renderer/sampling/sampler.hpp"
 #include "renderer/sampling/sincos.hpp"
 
@@ -96,9 +95,9 @@ struct EpochContext {
   std::optional<EarthLight> earth;
   double eps;           // [m] ray-origin offset
   int max_depth;
-  // The Sun seen in each lit near-mirror face: the directions (from anywhere) along which a
-  // ray that meets the face is sent on to the Sun by it.
-  std::array<MirrorImageSampler, kMaxMirrors> mirrors{};
+  // The Sun seen in each lit near-mirror face: the cone of directions (from anywhere) along
+  // which a ray that meets the face is sent on to the Sun by it.
+  std::array<ConeSampler, kMaxMirrors> mirrors{};
   int n_mirrors = 0;
   // The lit glossy faces, sampled by area (secondary sources: their glints).
   EpochGlintFaces glints;
@@ -109,7 +108,7 @@ struct EpochContext {
     return {n_mirrors > 0 ? kMirrorGuideShare : 0.0, glints.size() > 0 ? kGlintGuideShare : 0.0};
   }
   // Solid-angle pdf of the continuation direction wi from x: the defensive mixture of BRDF
-  // sampling (pdf_brdf), directions toward the mirror images and points on the lit glossy
+  // sampling (pdf_brdf), uniform cones toward the mirror images and points on the lit glossy
   // faces. Unbiased for any lists (the BRDF part covers every direction); the MIS weights
   // against the Sun use this same pdf.
   double continuation_pdf(double pdf_brdf, const Vec3& wi, const Vec3& x) const {
@@ -117,7 +116,8 @@ struct EpochContext {
     double pdf = (1.0 - sh.cones - sh.glints) * pdf_brdf;
     if (sh.cones > 0.0) {
       double cones = 0.0;
-      for (int k = 0; k < n_mirrors; ++k) cones += mirrors[static_cast<size_t>(k)].pdf(wi);
+      for (int k = 0; k < n_mirrors; ++k)
+        if (mirrors[static_cast<size_t>(k)].contains(wi)) cones += mirrors[static_cast<size_t>(k)].pdf;
       pdf += sh.cones * cones / n_mirrors;
     }
     if (sh.glints > 0.0) pdf += sh.glints * glints.pdf(x, wi);
@@ -237,7 +237,7 @@ void PathTracer::collect_mirror_planes() {
   // face → another surface → observer is the interreflection that BRDF sampling at the other
   // surface finds only by chance. (Glossy wrinkled MLI and Kapton panels were tried too: their
   // cones are ~30° wide and the harness showed no gain.)
-  struct Group { int part; Eigen::Vector3d n; double sigma, area; };
+  struct Group { int part; Eigen::Vector3d n; double half_angle, area; };
   std::vector<Group> groups;
   for (size_t p = 0; p < triangles_.size(); ++p) {
     const PartTriangles& pt = triangles_[p];
@@ -245,20 +245,20 @@ void PathTracer::collect_mirror_planes() {
       const MaterialInstance& m = materials_[scene_.parts()[p].triangles[pt.prim[i]].material];
       if (!m.mirror) continue;
       // A lobe (n·h)^N ≈ exp(−N θ_h²/2) spreads the half vector by σ_h = 1/√N and the
-      // reflected direction by 2σ_h (mirror_image_sampler.hpp draws around it). (A uniform
-      // cone alone came first, of 3/√N: that left a third of the lobe's light to chance,
-      // bench_variance `random 3` 6.5% off at 16 spp; 1.6% with 6/√N.)
-      const double sigma = 2.0 / std::sqrt(m.lobe_exponent);
+      // reflected direction by 2σ_h: the cone holds 3σ of it, 6/√N. (It was 3/√N, 1.5σ: a
+      // third of the lobe's light was left to chance, and Sun → cover glass → bus → observer
+      // paths outside the cone made bench_variance `random 3` 6.5% off at 16 spp, now 1.6%.)
+      const double half_angle = kSunAngularRadiusRad + 6.0 / std::sqrt(m.lobe_exponent);
       const Eigen::Vector3d n = pt.normal[i].cast<double>().normalized();
       auto g = std::find_if(groups.begin(), groups.end(),
                             [&](const Group& x) { return x.part == static_cast<int>(p) && x.n.dot(n) > 0.99999; });
-      if (g == groups.end()) groups.push_back({static_cast<int>(p), n, sigma, pt.area_m2[i]});
-      else g->sigma = std::max(g->sigma, sigma), g->area += pt.area_m2[i];
+      if (g == groups.end()) groups.push_back({static_cast<int>(p), n, half_angle, pt.area_m2[i]});
+      else g->half_angle = std::max(g->half_angle, half_angle), g->area += pt.area_m2[i];
     }
   }
   std::stable_sort(groups.begin(), groups.end(), [](const Group& a, const Group& b) { return a.area > b.area; });
   for (size_t i = 0; i < groups.size() && i < 16; ++i)
-    mirror_planes_.push_back({groups[i].part, groups[i].n, groups[i].sigma, groups[i].area});
+    mirror_planes_.push_back({groups[i].part, groups[i].n, groups[i].half_angle, groups[i].area});
 }
 
 void PathTracer::collect_glint_faces() {
@@ -505,9 +505,7 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     const Sample2 um = sh.cones + sh.glints > 0.0 ? ps.get2d(base + 2000) : Sample2{1.0, 0.0};
     if (um.x < sh.cones) {
       const int k = std::min(ctx.n_mirrors - 1, static_cast<int>(um.y * ctx.n_mirrors));
-      const std::optional<Vec3> d = ctx.mirrors[static_cast<size_t>(k)].sample(ub.x, ub.y);
-      if (!d) break;
-      wi_l = it.frame.to_local(*d);
+      wi_l = it.frame.to_local(ctx.mirrors[static_cast<size_t>(k)].sample(ub.x, ub.y));
       // (at a wrinkled point other normals of the field reflect into it: see below)
       if (!it.wrinkles && !(wi_l->z() > 0.0)) break;
     } else if (um.x < sh.cones + sh.glints) {
@@ -739,18 +737,18 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
   // This epoch's mirror images of the Sun: the lit faces that intercept the most sunlight
   // (area × cos incidence), at most kMaxMirrors.
   {
-    struct Lit { double power; Vec3 axis; double sigma; };
+    struct Lit { double power; Vec3 axis; double half_angle; };
     std::vector<Lit> lit;
     for (const MirrorPlane& m : mirror_planes_) {
       const Vec3 n = posed.rotation(m.part) * m.normal_part;
       const double c = n.dot(sun_dir);
       // A ray along d meets the face and goes on to the Sun if d reflected about n is the
       // Sun's direction: d = s − 2 (s·n) n.
-      if (c > 0.0) lit.push_back({m.area_m2 * c, sun_dir - 2.0 * c * n, m.lobe_sigma_rad});
+      if (c > 0.0) lit.push_back({m.area_m2 * c, sun_dir - 2.0 * c * n, m.cone_half_angle_rad});
     }
     std::stable_sort(lit.begin(), lit.end(), [](const Lit& x, const Lit& y) { return x.power > y.power; });
     for (size_t i = 0; i < lit.size() && i < static_cast<size_t>(kMaxMirrors); ++i)
-      ctx.mirrors[static_cast<size_t>(ctx.n_mirrors++)] = MirrorImageSampler(lit[i].axis, lit[i].sigma, kSunAngularRadiusRad);
+      ctx.mirrors[static_cast<size_t>(ctx.n_mirrors++)] = ConeSampler(lit[i].axis, std::cos(lit[i].half_angle));
   }
   ctx.glints.select(glint_groups_, posed, sun_dir);
 

@@ -114,7 +114,7 @@ class PathTracer final : public RenderEngine {
   struct MirrorPlane {
     int part;
     Eigen::Vector3d normal_part;  // unit, part frame
-    double lobe_sigma_rad;        // spread of the reflected direction, 2/√N (mirror_image_sampler.hpp)
+    double cone_half_angle_rad;   // the Sun's disk widened by the face's lobe
     double area_m2;
   };
   std::vector<MirrorPlane> mirror_planes_;
