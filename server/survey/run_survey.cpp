@@ -2,6 +2,7 @@
 
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -155,6 +156,22 @@ void run_curve(const SurveySpec& spec, const SurveyCurve& curve, const SurveyRun
   record["p_phi_s"] = num_or_null(p_phi);
   record["p_psi_s"] = num_or_null(p_psi);
   record["samples"] = series.size();
+  // Render quality in the analysed band: the median 1σ of its magnitudes, and how many epochs
+  // the renderer measured to worse than 1% (relative σ of the intensity): a fixed budget does
+  // not reach 1% on dark epochs, and the survey says where (docs/surveys.md).
+  {
+    std::vector<double> sig;
+    std::size_t noisy = 0;
+    for (const auto& r : rows) {
+      const auto& b = r.bands[band];
+      if (b.mag_sigma) sig.push_back(*b.mag_sigma);
+      if (b.intensity_m2 && b.intensity_sigma_m2 && *b.intensity_m2 > 0.0 && *b.intensity_sigma_m2 > 0.01 * *b.intensity_m2)
+        ++noisy;
+    }
+    std::sort(sig.begin(), sig.end());
+    record["mag_sigma_median"] = sig.empty() ? json(nullptr) : json(sig[sig.size() / 2]);
+    record["epochs_noise_over_1pct"] = noisy;
+  }
   record["phase_angle_deg"] = rows.empty() ? json::array({nullptr, nullptr}) : json::array({rows.front().phase_angle_deg, rows.back().phase_angle_deg});
   record["peaks"] = json::array();
   analysis::Spectrum spectrum;

@@ -133,7 +133,8 @@ void write_survey_summary(const SurveySpec& spec, const std::vector<json>& recor
     return p;
   }();
   for (const auto& p : params) csv += "," + p;
-  csv += ",mode,true_p_phi_s,true_p_psi_s,samples,phase_angle_start_deg,phase_angle_end_deg,significant";
+  csv += ",mode,true_p_phi_s,true_p_psi_s,samples,phase_angle_start_deg,phase_angle_end_deg,mag_sigma_median,"
+         "epochs_noise_over_1pct,significant";
   const int k = spec.analysis.max_peaks;
   for (int i = 1; i <= k; ++i) {
     const std::string n = std::to_string(i);
@@ -146,7 +147,9 @@ void write_survey_summary(const SurveySpec& spec, const std::vector<json>& recor
     csv += cell(r.at("curve")) + "," + cell(r.at("seed"));
     for (const auto& kv : r.at("parameters")) csv += "," + cell(kv.at(1));
     csv += "," + cell(r.at("mode")) + "," + cell(r.at("p_phi_s")) + "," + cell(r.at("p_psi_s")) + "," + cell(r.at("samples")) +
-           "," + cell(r.at("phase_angle_deg").at(0)) + "," + cell(r.at("phase_angle_deg").at(1)) + "," + cell(r.at("significant"));
+           "," + cell(r.at("phase_angle_deg").at(0)) + "," + cell(r.at("phase_angle_deg").at(1)) + "," +
+           cell(r.value("mag_sigma_median", json(nullptr))) + "," + cell(r.value("epochs_noise_over_1pct", json(nullptr))) + "," +
+           cell(r.at("significant"));
     if (r.at("significant").get<bool>()) ++significant;
     const json& peaks = r.at("peaks");
     for (int i = 0; i < k; ++i) {

@@ -12,6 +12,22 @@ for f in survey.csv survey.json histogram_dominant.csv histogram_dominant.png hi
   [ -s "$tmp/one/$f" ] || { echo "missing $f"; exit 1; }
 done
 [ "$(wc -l < "$tmp/one/survey.csv")" -eq 13 ] || { echo "survey.csv should have 12 rows"; exit 1; }
+# Render quality per curve, recomputed from the written light curves (mag σ = 2.5/ln 10 · σ_I/I):
+# the median σ of the magnitudes and the epochs measured to worse than 1%.
+python3 - "$tmp/one" <<'PY' || { echo "render-quality fields disagree with the light curves"; exit 1; }
+import csv, glob, json, math, os, sys
+k = 2.5 / math.log(10)
+files = sorted(glob.glob(os.path.join(sys.argv[1], "curves", "curve_*.csv")))
+assert len(files) == 12
+rows = {r["curve"]: r for r in csv.DictReader(open(os.path.join(sys.argv[1], "survey.csv")))}
+for f in files:
+    rec = json.load(open(f[:-4] + ".json"))
+    sig = sorted(float(r["mag_V_sigma"]) for r in csv.DictReader(open(f)) if r["mag_V_sigma"])
+    assert rec["epochs_noise_over_1pct"] == sum(s > 0.01 * k for s in sig), f
+    assert abs(rec["mag_sigma_median"] - sig[len(sig) // 2]) <= 1e-12 * sig[len(sig) // 2], f
+    row = rows[str(rec["curve"])]
+    assert int(row["epochs_noise_over_1pct"]) == rec["epochs_noise_over_1pct"], f
+PY
 
 # Three shards (one worker each), merged into a fresh folder.
 for i in 0 1 2; do "$glint" -q survey "$survey" --out "$tmp/shard$i" --keep curves --shard "$i/3" --threads 1; done
