@@ -1,6 +1,7 @@
 #pragma once
 // Test helpers: the built-in primitives and a direction from polar angles.
 #include <cmath>
+#include <string>
 
 #include "renderer/integrator/render_engine.hpp"
 #include "renderer/scene/primitives.hpp"
@@ -10,6 +11,28 @@ namespace glint::render::test {
 inline Eigen::Vector3d dir_deg(double theta_deg, double phi_deg) {
   const double t = theta_deg * M_PI / 180, p = phi_deg * M_PI / 180;
   return {std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)};
+}
+
+/// Two unit squares meeting at a right angle along the y axis, in one open part: A in z = 0
+/// (normal +z, material_a) and B in x = 0 (normal +x, material_b).
+inline Model right_angle_corner(const std::string& name, const std::string& material_a, const std::string& material_b) {
+  Model corner;
+  corner.name = name;
+  corner.materials = {material_a, material_b};
+  Part part;
+  part.name = "corner";
+  part.closed = false;
+  auto quad = [&](Eigen::Vector3f a, Eigen::Vector3f b, Eigen::Vector3f c, Eigen::Vector3f d, std::uint16_t mat) {
+    const auto i = static_cast<std::uint32_t>(part.mesh.positions.size());
+    part.mesh.positions.insert(part.mesh.positions.end(), {a, b, c, d});
+    part.mesh.triangles.push_back({i, i + 1, i + 2});
+    part.mesh.triangles.push_back({i, i + 2, i + 3});
+    part.mesh.material_of_triangle.insert(part.mesh.material_of_triangle.end(), {mat, mat});
+  };
+  quad({0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, 0);  // A, normal +z
+  quad({0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1}, 1);  // B, normal +x
+  corner.parts.push_back(std::move(part));
+  return corner;
 }
 
 }  // namespace glint::render::test

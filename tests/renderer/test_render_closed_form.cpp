@@ -279,22 +279,7 @@ TEST_CASE("Earthshine on a plate facing the full Earth matches a quadrature with
 // (path_tracer.cpp, EpochContext::mirrors) finds it on purpose, and must stay unbiased.
 TEST_CASE("mirror-lit Lambertian face: the Sun's image in a mirror lights it as the closed form says", "[render]") {
   auto lib = test_library();
-  Model corner;
-  corner.name = "mirror_corner";
-  corner.materials = {"mirror", "lambert80"};
-  Part part;
-  part.name = "corner";
-  part.closed = false;
-  auto quad = [&](Eigen::Vector3f a, Eigen::Vector3f b, Eigen::Vector3f c, Eigen::Vector3f d, std::uint16_t mat) {
-    const auto i = static_cast<std::uint32_t>(part.mesh.positions.size());
-    part.mesh.positions.insert(part.mesh.positions.end(), {a, b, c, d});
-    part.mesh.triangles.push_back({i, i + 1, i + 2});
-    part.mesh.triangles.push_back({i, i + 2, i + 3});
-    part.mesh.material_of_triangle.insert(part.mesh.material_of_triangle.end(), {mat, mat});
-  };
-  quad({0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, 0);  // A, mirror, normal +z
-  quad({0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1}, 1);  // B, Lambertian 0.8, normal +x
-  corner.parts.push_back(std::move(part));
+  const Model corner = right_angle_corner("mirror_corner", "mirror", "lambert80");  // A mirror, B Lambertian 0.8
   const double a = 60.0 * M_PI / 180, b = 15.0 * M_PI / 180;
   const Eigen::Vector3d sun(std::sin(a), 0, std::cos(a)), obs(std::cos(b), 0, -std::sin(b));
   const AshikhminShirley brdf(Spectrum(0.0f), Spectrum(1.0f), 1e4, 1e4);

@@ -21,6 +21,7 @@
 #include "renderer/material/wrinkle_slopes.hpp"
 #include "renderer/model/articulation.hpp"
 #include "closed_forms.hpp"
+#include "scene_builders.hpp"
 
 using namespace glint::render;
 using namespace glint::render::test;
@@ -45,26 +46,6 @@ double wrinkle_average(const Material& m, const Vec3& n, const Vec3& wo, const V
   return acc / (static_cast<double>(g) * g);
 }
 
-Model mirror_and_wrinkled_corner() {
-  Model corner;
-  corner.name = "wrinkled_corner";
-  corner.materials = {"sharp_mirror", "wrinkled_mli"};
-  Part part;
-  part.name = "corner";
-  part.closed = false;
-  auto quad = [&](Eigen::Vector3f a, Eigen::Vector3f b, Eigen::Vector3f c, Eigen::Vector3f d, std::uint16_t mat) {
-    const auto i = static_cast<std::uint32_t>(part.mesh.positions.size());
-    part.mesh.positions.insert(part.mesh.positions.end(), {a, b, c, d});
-    part.mesh.triangles.push_back({i, i + 1, i + 2});
-    part.mesh.triangles.push_back({i, i + 2, i + 3});
-    part.mesh.material_of_triangle.insert(part.mesh.material_of_triangle.end(), {mat, mat});
-  };
-  quad({0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, 0);  // A, mirror, normal +z
-  quad({0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1}, 1);  // B, wrinkled glossy, normal +x
-  corner.parts.push_back(std::move(part));
-  return corner;
-}
-
 }  // namespace
 
 TEST_CASE("wrinkled glossy face lit by a mirror: the render matches the quadrature", "[render][wrinkles]") {
@@ -73,7 +54,7 @@ TEST_CASE("wrinkled glossy face lit by a mirror: the render matches the quadratu
   MaterialLibrary lib;
   lib.add(Material::ashikhmin_shirley("sharp_mirror", 0.0, 1.0, kMirrorLobe, kMirrorLobe));
   lib.add(mli);
-  const Model corner = mirror_and_wrinkled_corner();
+  const Model corner = right_angle_corner("wrinkled_corner", "sharp_mirror", "wrinkled_mli");
 
   const double a = 60.0 * M_PI / 180, b = 33.0 * M_PI / 180;
   const Vec3 sun(std::sin(a), 0, std::cos(a)), obs(std::cos(b), 0, std::sin(b));
