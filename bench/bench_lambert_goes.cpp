@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -107,7 +108,7 @@ int do_export(const std::string& dir, int resolution) {
   return 0;
 }
 
-int do_glint(int seeds, int ref_seeds, int resolution, int depth, const std::string& only_views, const std::vector<int>& spps) {
+int do_glint(int seeds, int ref_seeds, int resolution, int depth, const std::set<size_t>& only_views, const std::vector<int>& spps) {
   const Model model = resolve_model(GLINT_ASSETS_DIR, "goes8", "model");
   const Pose pose = pose_model(model);
   const MaterialLibrary lib = lambert_library(model);
@@ -118,7 +119,7 @@ int do_glint(int seeds, int ref_seeds, int resolution, int depth, const std::str
   const auto vs = views();
   bool first = true;
   for (size_t i = 0; i < vs.size(); ++i) {
-    if (!only_views.empty() && only_views.find(std::to_string(i)) == std::string::npos) continue;
+    if (!only_views.empty() && !only_views.count(i)) continue;
     const ViewGeometry view{vs[i].sun.normalized(), vs[i].obs.normalized(), std::nullopt};
     RenderSettings rs = base;
     rs.resolution = 128, rs.spp = 256;
@@ -173,7 +174,7 @@ int main(int argc, char** argv) {
     dir = argv[2], i0 = 3;
   }
   int seeds = 24, ref_seeds = 8, threads = 2, resolution = 64, depth = 4;
-  std::string only_views;  // e.g. "0,3": these views only (their indices stay as in views())
+  std::set<size_t> only_views;  // --views 0,3: these views only (their indices stay as in views())
   std::vector<int> spps{2, 4, 16};
   for (int i = i0; i < argc; ++i) {
     const std::string a = argv[i];
@@ -183,7 +184,10 @@ int main(int argc, char** argv) {
     else if (a == "--threads") threads = std::stoi(next());
     else if (a == "--resolution") resolution = std::stoi(next());
     else if (a == "--depth") depth = std::stoi(next());
-    else if (a == "--views") only_views = next();
+    else if (a == "--views") {
+      std::stringstream ss(next());
+      for (std::string t; std::getline(ss, t, ',');) only_views.insert(static_cast<size_t>(std::stoul(t)));
+    }
     else if (a == "--spp") {
       spps.clear();
       std::stringstream ss(next());

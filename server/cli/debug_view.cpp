@@ -12,9 +12,6 @@
 
 namespace glint::cli {
 
-namespace {
-}  // namespace
-
 OverlayText frame_overlay_text(const server::Scenario& sc, const server::Simulation::Frame& f) {
   OverlayText t;
   t.lines = {sc.object.model + "  " + format_iso8601_utc(f.epoch),

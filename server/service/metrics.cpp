@@ -6,7 +6,6 @@
 
 namespace glint::service {
 
-
 void Metrics::count_request(const std::string& method, const std::string& route, int status) {
   std::lock_guard<std::mutex> lk(mu_);
   ++requests_[{method, route, status}];
