@@ -20,7 +20,8 @@ double irradiance_ratio(double intensity_m2, double range_m, double sun_distance
 }
 
 std::optional<Magnitude> apparent_magnitude(const Band& band, const PhotometryInput& in) {
-  require(std::isfinite(in.intensity_m2) && in.intensity_m2 >= 0.0, "intensity_m2 must be finite and >= 0");
+  // (an unbiased Monte Carlo estimate of a faint epoch may fall below zero: no magnitude)
+  require(std::isfinite(in.intensity_m2), "intensity_m2 must be finite");
   require(std::isfinite(in.intensity_sigma_m2) && in.intensity_sigma_m2 >= 0.0,
           "intensity_sigma_m2 must be finite and >= 0");
   require(std::isfinite(in.range_m) && in.range_m > 0.0, "range_m must be finite and > 0");

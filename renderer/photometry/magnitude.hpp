@@ -7,8 +7,9 @@
 //   m = m_sun,b - 2.5 log10(E / E_sun,1au) + k_b X          (extinction optional)
 //   sigma_m = (2.5 / ln 10) * sigma_I / I                   (first-order propagation)
 // with r the Sun-object distance, d the observer range, nu the sunlit fraction, X the airmass.
-// No magnitude exists when the irradiance is zero (umbra, or a rendered intensity of zero):
-// the result is then std::nullopt, never a sentinel number.
+// No magnitude exists when the irradiance is zero (umbra, or a rendered intensity of zero) or
+// the rendered intensity is below zero (the path tracer's estimate is unbiased, so on a faint
+// epoch its noise can carry it below zero): the result is then std::nullopt, never a sentinel.
 #include <optional>
 
 #include "dynamics/core/constants.hpp"
@@ -36,9 +37,9 @@ struct Magnitude {
 /// E / E_sun,1au for a fully sunlit object (see the header comment).
 double irradiance_ratio(double intensity_m2, double range_m, double sun_distance_m);
 
-/// The magnitude in `band`, or nullopt when nu * I == 0. Throws std::invalid_argument for
-/// inputs no pipeline should produce (negative or non-finite intensity, d or r <= 0,
-/// nu outside [0, 1], airmass < 1).
+/// The magnitude in `band`, or nullopt when nu * I <= 0. Throws InternalError for inputs no
+/// pipeline should produce (non-finite intensity or σ, σ < 0, d or r <= 0, nu outside
+/// [0, 1], airmass < 1).
 std::optional<Magnitude> apparent_magnitude(const Band& band, const PhotometryInput& in);
 
 }  // namespace glint::render

@@ -181,9 +181,9 @@ TEST_CASE("Invalid photometry inputs are rejected", "[photometry]") {
   auto bad = ok;
   bad.range_m = 0.0;
   CHECK_THROWS_AS(apparent_magnitude(v, bad), glint::InternalError);
-  bad = ok;
-  bad.intensity_m2 = -1.0;
-  CHECK_THROWS_AS(apparent_magnitude(v, bad), glint::InternalError);
+  auto faint = ok;  // an unbiased estimate below zero: no magnitude, not an error
+  faint.intensity_m2 = -1e-3;
+  CHECK_FALSE(apparent_magnitude(v, faint).has_value());
   bad = ok;
   bad.sunlit_fraction = 1.5;
   CHECK_THROWS_AS(apparent_magnitude(v, bad), glint::InternalError);
