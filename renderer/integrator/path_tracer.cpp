@@ -17,7 +17,15 @@ namespace glint::render {
 
 namespace {
 
-constexpr int kReplicates = 8;  // independent streams of projected-area sampling: σ from their scatter
+// Projected-area sampling streams (render()): each part's sampling CDF is cut into kBlocks
+// strata of equal probability, and each stratum is sampled by kPairs independently scrambled
+// Sobol' streams of equal length. σ comes from the pairs' differences within the strata, so
+// the estimate keeps the stratification of kPairs replicates of half the samples each, with
+// kBlocks degrees of freedom per part for the σ. (8 whole-part replicates, each an eighth of
+// the samples, cost 3.3× in variance on the all-Lambertian GOES view 0, where the error is
+// occlusion edges.)
+constexpr int kBlocks = 8, kPairs = 3;
+constexpr int kStreams = kBlocks * kPairs;  // streams per part; stream r samples block r / kPairs
 constexpr int kChunk = 64;      // samples per parallel task of an area pass
 // Statistical wrinkles: the Sun's direct light at a wrinkled point is averaged over the normals
 // drawn at an 8-point Fibonacci lattice, shifted by the point's own 2D sample (Cranley–
@@ -32,6 +40,25 @@ constexpr std::uint32_t kWrinklePair = 2000;  // sample dimension pair (plus the
 // (half the samples by area; 0.25 was measured worse where interreflections carry a third of
 // the light, goes8 random 7 in bench_variance).
 constexpr double kImportanceFloor = 1.0;
+/// The stratified estimate from kStreams per-stream sums x[r · stride] (each × scale, the
+/// stream's estimate of its stratum's share): the sum over strata of their pairs' means, and
+/// its variance, Σ over strata of the pairs' sample variance / kPairs.
+struct BlockStats {
+  double mean = 0.0, var = 0.0;
+};
+inline BlockStats block_stats(const double* x, int stride, double scale) {
+  BlockStats out;
+  for (int k = 0; k < kBlocks; ++k) {
+    double m = 0.0;
+    for (int s = 0; s < kPairs; ++s) m += x[(k * kPairs + s) * stride];
+    m /= kPairs;
+    double v = 0.0;
+    for (int s = 0; s < kPairs; ++s) v += (x[(k * kPairs + s) * stride] - m) * (x[(k * kPairs + s) * stride] - m);
+    out.mean += scale * m;
+    out.var += scale * scale * v / (static_cast<double>(kPairs) * (kPairs - 1));
+  }
+  return out;
+}
 inline double power_heuristic(double a, double b) {
   const double a2 = a * a, b2 = b * b;
   return a2 / (a2 + b2);
@@ -150,9 +177,9 @@ struct Interaction {
 };
 
 struct AreaPass {
-  std::vector<std::uint32_t> n;  // [part] samples per replicate stream
-  std::vector<double> sum;       // [part][replicate][band] Σ L
-  std::vector<double> sum2;      // [part][band] Σ L² over every replicate
+  std::vector<std::uint32_t> n;  // [part] samples per stream
+  std::vector<double> sum;       // [part][stream][band] Σ L
+  std::vector<double> sum2;      // [part][band] Σ L² over every stream
   std::uint64_t rays = 0;
   bool keep_samples = false;     // for the images: where each sample landed and what it carried
   std::vector<std::uint32_t> pixel;  // [sample]
@@ -192,10 +219,13 @@ inline bool intersect(RTCScene scene, const Vec3& o, const Vec3& d, Hit& hit) {
   return true;
 }
 
-inline bool occluded(RTCScene scene, const Vec3& o, const Vec3& d) {
+/// Whether anything lies on the ray from o along d before distance t_max (default: anywhere).
+inline bool occluded(RTCScene scene, const Vec3& o, const Vec3& d,
+                     float t_max = std::numeric_limits<float>::infinity()) {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRay r = make_ray(o, d);
+  r.tfar = t_max;
   rtcOccluded1(scene, &ctx, &r);
   return r.tfar < 0.0f;
 }
@@ -558,7 +588,7 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
 }
 
 void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& cam, const ProjectedArea& area,
-                                  SampleKey sample_key, int pass, AreaPass& out) const {
+                                  const DirectControlVariate& cv, SampleKey sample_key, int pass, AreaPass& out) const {
   const int nb = n_bands_, np = area.parts();
   struct Task {
     int part, rep;
@@ -568,7 +598,7 @@ void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& ca
   std::vector<Task> tasks;
   std::uint64_t n_total = 0;
   for (int p = 0; p < np; ++p)
-    for (int r = 0; r < kReplicates; ++r) {
+    for (int r = 0; r < kStreams; ++r) {
       const std::uint32_t n = out.n[static_cast<size_t>(p)];
       for (std::uint32_t j = 0; j < n; j += kChunk) tasks.push_back({p, r, j, std::min(n, j + kChunk), n_total + j});
       n_total += n;
@@ -584,27 +614,33 @@ void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& ca
   tbb::parallel_for(tbb::blocked_range<size_t>(0, tasks.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
     for (size_t ti = range.begin(); ti != range.end(); ++ti) {
       const Task& t = tasks[ti];
-      const std::uint64_t stream = static_cast<std::uint64_t>(t.part) * kReplicates + static_cast<std::uint64_t>(t.rep);
+      const std::uint64_t stream = static_cast<std::uint64_t>(t.part) * kStreams + static_cast<std::uint64_t>(t.rep);
+      const double block = static_cast<double>(t.rep / kPairs);
       const std::uint64_t key =
           hash_combine(PixelSampler::pixel_key(settings_.seed, sample_key, stream), static_cast<std::uint64_t>(pass));
       double* acc = &task_sum[ti * static_cast<size_t>(nb) * 2];
+      const bool control = cv.active(t.part);
       std::uint64_t rays = 0;
       for (std::uint32_t j = t.j0; j < t.j1; ++j) {
         const PixelSampler ps(key, j);
         const Sample2 u = ps.get2d(0);
-        const ProjectedArea::Point pt = area.sample(t.part, u.x, u.y);
+        const ProjectedArea::Point pt = area.sample(t.part, (block + u.x) * (1.0 / kBlocks), u.y);
         const double t_expect = cam.depth_m - pt.x_body.dot(cam.w);
         const Vec3 org = pt.x_body + cam.w * t_expect;
         Spectrum L;
-        Hit h;
         ++rays;
-        // The sample counts only if its point is the first surface the observer sees there.
-        if (intersect(ctx.scene, org, dir, h) &&
-            ((h.part == static_cast<unsigned>(t.part) && h.prim == pt.prim) || std::abs(h.t - t_expect) <= tol))
+        // The sample counts only if its point is the first surface the observer sees there:
+        // nothing nearer than it (less a tolerance for coplanar faces). Then the point itself
+        // is the first hit, and an occlusion query (any hit, early out) does.
+        if (!occluded(ctx.scene, org, dir, static_cast<float>(t_expect - tol))) {
+          const Hit h{t_expect, static_cast<unsigned>(t.part), pt.prim, pt.b1, pt.b2};
           L = li_from_hit(ctx, org, dir, h, ps, rays) * static_cast<float>(pt.weight);
+        }
+        const Spectrum c = control ? cv.at(t.part, pt) * static_cast<float>(pt.weight) : Spectrum();
         for (int b = 0; b < nb; ++b) {
-          acc[2 * b] += L[b];
-          acc[2 * b + 1] += static_cast<double>(L[b]) * L[b];
+          const double y = static_cast<double>(L[b]) - c[b];
+          acc[2 * b] += y;
+          acc[2 * b + 1] += y * y;
         }
         if (out.keep_samples) {
           const std::uint64_t k = t.first_sample + (j - t.j0);
@@ -618,12 +654,12 @@ void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& ca
       task_rays[ti] = rays;
     }
   });
-  out.sum.assign(static_cast<size_t>(np) * kReplicates * nb, 0.0);
+  out.sum.assign(static_cast<size_t>(np) * kStreams * nb, 0.0);
   out.sum2.assign(static_cast<size_t>(np) * nb, 0.0);
   for (size_t ti = 0; ti < tasks.size(); ++ti) {  // fixed order: bit-identical for any thread count
     const Task& t = tasks[ti];
     for (int b = 0; b < nb; ++b) {
-      out.sum[(static_cast<size_t>(t.part) * kReplicates + static_cast<size_t>(t.rep)) * nb + b] +=
+      out.sum[(static_cast<size_t>(t.part) * kStreams + static_cast<size_t>(t.rep)) * nb + b] +=
           task_sum[(ti * nb + b) * 2];
       out.sum2[static_cast<size_t>(t.part) * nb + b] += task_sum[(ti * nb + b) * 2 + 1];
     }
@@ -631,22 +667,44 @@ void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& ca
   }
 }
 
-void PathTracer::set_facet_importance(const PosedScene& posed, const Vec3& obs_dir, const Vec3& sun_dir,
-                                      ProjectedArea& area) const {
+void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera& cam, const Vec3& obs_dir,
+                                      const Vec3& sun_dir, ProjectedArea& area, DirectControlVariate& cv) const {
   // L̂ of a triangle: its unshadowed direct light toward the observer, f · cos θ_i at the Sun's
   // centre for its flat normal, or the mean over its three vertex normals; wrinkled: averaged
   // over the slope law (a fixed lattice). Only a guess (sampling stays unbiased for any L̂),
-  // but the closer to the truth, the more evenly the samples carry the intensity.
+  // but the closer to the truth, the more evenly the samples carry the intensity. The control
+  // variate takes the smooth term's share of the same light (f_smooth · cos θ_i, at the
+  // unperturbed normal), per vertex, so it follows the shading across a curved surface, on
+  // the triangles whose centre the observer sees and the Sun's centre lights (two probe rays,
+  // deterministic, so the choice keeps the estimate unbiased): on a hidden or shadowed facet
+  // L is 0 and c would add the noise it removes elsewhere.
+  const PosedScene& posed = *ctx.posed;
   const double sin_sun = std::sin(kSunAngularRadiusRad);
+  const double tol = 1e-5 * std::max(1.0, cam.pixel_m * std::max(cam.width, cam.height));
+  auto seen_and_lit = [&](int p, const PartTriangles& pt, size_t i, const Vec3& ng) {
+    const Vec3 x = posed.body_from_part(p) * (pt.p0[i] + (pt.e1[i] + pt.e2[i]) / 3.0f).cast<double>();
+    const double t = cam.depth_m - x.dot(cam.w);
+    return !occluded(ctx.scene, x + cam.w * t, -cam.w, static_cast<float>(t - tol)) &&
+           !occluded(ctx.scene, x + ng * ctx.eps, sun_dir);
+  };
+  struct Guess {
+    double importance = 0.0;
+    Spectrum smooth;
+  };
   std::vector<double> l_hat;
-  std::vector<std::pair<int, double>> vertex_cache;  // [vertex]: (material, L̂ at its normal)
+  std::vector<DirectControlVariate::VertexValues> cv_values;
+  std::vector<char> probe;
+  std::vector<std::pair<int, Guess>> vertex_cache;  // [vertex]: (material, its guess at its normal)
   for (int p = 0; p < area.parts(); ++p) {
     if (!(area.area_m2(p) > 0.0)) continue;
     const PartBVH& part = scene_.parts()[static_cast<size_t>(p)];
     const PartTriangles& pt = triangles_[static_cast<size_t>(p)];
     const Eigen::Matrix3d& rot = posed.rotation(p);
     l_hat.assign(pt.prim.size(), 0.0);
-    vertex_cache.assign(part.normals.size(), {-1, 0.0});
+    cv_values.assign(pt.prim.size(), {});
+    probe.assign(pt.prim.size(), 0);  // [triangle]: has a control variate to check
+    vertex_cache.assign(part.normals.size(), {-1, {}});
+    bool any_smooth = false;
     for (size_t i = 0; i < pt.prim.size(); ++i) {
       const unsigned prim = pt.prim[i];
       const TriangleInfo& tri = part.triangles[prim];
@@ -655,9 +713,13 @@ void PathTracer::set_facet_importance(const PosedScene& posed, const Vec3& obs_d
       const MaterialInstance& mat = materials_[tri.material];
       const bool wrinkled = mat.roughness && mat.roughness->rms_slope > 0.0 && wrinkle_mode_ == WrinkleMode::statistical;
       auto value = [&](const Vec3& n_part) {
+        Guess g;
         const Vec3 n = rot * n_part;
-        if (n.dot(obs_dir) <= 0.0) return 0.0;
+        if (n.dot(obs_dir) <= 0.0) return g;
+        const ShadingFrame fr = ShadingFrame::from_normal_tangent(n, rot.col(0));
+        const Vec3 wi = fr.to_local(sun_dir), wo = fr.to_local(obs_dir);
         Spectrum f;
+        if (wi.z() > 0.0) g.smooth = mat.bxdf->f_smooth(wo, wi) * static_cast<float>(wi.z());
         if (wrinkled) {
           Interaction it;
           const ShadingFrame fp = ShadingFrame::from_normal_tangent(n_part, Vec3::UnitX());
@@ -670,35 +732,45 @@ void PathTracer::set_facet_importance(const PosedScene& posed, const Vec3& obs_d
           it.wrinkle_shift = {0.1, 0.5};
           it.tangent = rot.col(0);
           f = wrinkle_averaged_brdf_cos(it, sun_dir, sun_dir, 5, 3);  // a guess: 5 normals do
-        } else {
-          const ShadingFrame fr = ShadingFrame::from_normal_tangent(n, rot.col(0));
-          const Vec3 wi = fr.to_local(sun_dir);
-          if (wi.z() > 0.0) f = mat.bxdf->f(fr.to_local(obs_dir), wi) * static_cast<float>(wi.z());
+        } else if (wi.z() > 0.0) {
+          f = mat.bxdf->f(wo, wi) * static_cast<float>(wi.z());
         }
-        double m = 0.0;
-        for (int b = 0; b < n_bands_; ++b) m = std::max(m, static_cast<double>(f[b]));
-        return m;
+        for (int b = 0; b < n_bands_; ++b) g.importance = std::max(g.importance, static_cast<double>(f[b]));
+        return g;
       };
+      auto& cv_i = cv_values[i];
       if (part.normals.empty()) {
-        l_hat[i] = value(tri.normal_part.cast<double>());
+        const Guess g = value(tri.normal_part.cast<double>());
+        l_hat[i] = g.importance;
+        cv_i = {g.smooth, g.smooth, g.smooth};
       } else {  // per vertex, once per material (a vertex is shared by ~6 triangles)
         const auto& ix = part.indices[prim];
         for (int k = 0; k < 3; ++k) {
           const std::uint32_t v = ix[static_cast<size_t>(k)];
           const Vec3 nv = part.normals[v].cast<double>().normalized();
-          double val;
+          Guess g;
           if ((rot * nv).dot(obs_dir) <= 0.0) {
-            val = value(tri.normal_part.cast<double>());
+            g = value(tri.normal_part.cast<double>());
           } else {
             auto& c = vertex_cache[v];
             if (c.first != tri.material) c = {tri.material, value(nv)};
-            val = c.second;
+            g = c.second;
           }
-          l_hat[i] += val / 3.0;
+          l_hat[i] += g.importance / 3.0;
+          cv_i[static_cast<size_t>(k)] = g.smooth;
         }
       }
+      for (const Spectrum& s : cv_i)
+        for (int b = 0; b < n_bands_; ++b)
+          if (s[b] > 0.0f) probe[i] = 1;
     }
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, pt.prim.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t i = r.begin(); i != r.end(); ++i)
+        if (probe[i] && !seen_and_lit(p, pt, i, posed.rotation(p) * pt.normal[i].cast<double>())) probe[i] = 0, cv_values[i] = {};
+    });
+    for (char x : probe) any_smooth = any_smooth || x;
     area.set_importance(p, l_hat, kImportanceFloor);
+    if (any_smooth) cv.set(p, std::move(cv_values), area);
   }
 }
 
@@ -753,11 +825,14 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
   ctx.glints.select(glint_groups_, posed, sun_dir);
 
   // The intensity is sampled over the object's projected area (projected_area.hpp), each part
-  // a stratum: I = Σ_p A_p · mean of L over part p's visible points. Every part is sampled by
-  // kReplicates independently scrambled Sobol' streams; each stream's estimate of I is i.i.d.,
-  // so their scatter gives an unbiased variance that keeps the QMC gain (a sample variance
-  // would treat stratified samples as independent). The budget is spp × pixels of the framed
-  // image, as for a pixel sampler, spread over the parts in proportion to their projected area.
+  // a stratum: I = Σ_p A_p · mean of L over part p's visible points (less the control variate,
+  // whose integral is added back exactly). Every part's sampling CDF is cut into kBlocks equal
+  // strata, each sampled by kPairs independently scrambled Sobol' streams (kStreams above): the
+  // streams of a stratum are i.i.d., so the spread of their means gives an unbiased variance
+  // that keeps the QMC gain (a sample variance would treat stratified samples as independent),
+  // and the strata are independent of each other and of the other parts'. The budget is spp ×
+  // pixels of the framed image, as for a pixel sampler, spread over the parts by area and
+  // guessed direct intensity.
   //
   // Adaptive mode renders two passes with independent scrambles: the pilot sizes the final
   // pass and spreads it over the parts by Neyman allocation (∝ A_p σ_p, the per-sample σ of
@@ -767,7 +842,8 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
   // (noise_target_missed) instead of looking converged.
   ProjectedArea area(triangles_, posed, obs_dir);
   const int nb = n_bands_, np = area.parts();
-  set_facet_importance(posed, obs_dir, sun_dir, area);
+  DirectControlVariate cv(np);
+  set_facet_importance(ctx, cam, obs_dir, sun_dir, area, cv);
   const double a_total = area.total_m2();
   double guess_total = 0.0;
   for (int p = 0; p < np; ++p) guess_total += area.guessed_intensity(p);
@@ -777,13 +853,14 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
   pass_data.n.assign(static_cast<size_t>(np), 0);
   // The first pass's budget: half by projected area (every part, lit or not, for the light it
   // receives by interreflection), half by the guessed direct intensity. An adaptive pilot gives
-  // every visible part at least kMinPilotPerPart samples per stream: a small dark part (the
-  // boom) whose light comes by rare interreflection paths got 6, saw none of them, and was then
-  // starved by the Neyman allocation (bench_variance `random 1`). Never beyond max_spp.
-  constexpr double kMinPilotPerPart = 16.0;
-  const double min_per_part =
+  // every visible part at least kMinPilotPerPart samples: a small dark part (the boom) whose
+  // light comes by rare interreflection paths got 48, saw none of them, and was then starved
+  // by the Neyman allocation (bench_variance `random 1`). Never beyond max_spp.
+  constexpr double kMinPilotPerPart = 128.0;
+  const double min_per_part =  // per stream
       settings_.target_rel_noise > 0.0
-          ? std::max(1.0, std::min(kMinPilotPerPart, std::floor(static_cast<double>(settings_.max_spp) * W * H / (np * kReplicates))))
+          ? std::max(1.0, std::min(kMinPilotPerPart / kStreams,
+                                   std::floor(static_cast<double>(settings_.max_spp) * W * H / (np * kStreams))))
           : 1.0;
   if (a_total > 0.0)
     for (int p = 0; p < np; ++p)
@@ -791,7 +868,7 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
         const double share = guess_total > 0.0 ? 0.5 * area.area_m2(p) / a_total + 0.5 * area.guessed_intensity(p) / guess_total
                                                : area.area_m2(p) / a_total;
         pass_data.n[static_cast<size_t>(p)] =
-            static_cast<std::uint32_t>(std::max(min_per_part, std::ceil(n_budget * share / kReplicates)));
+            static_cast<std::uint32_t>(std::max(min_per_part, std::ceil(n_budget * share / kStreams)));
       }
 
   RenderResult result;
@@ -799,19 +876,18 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
   std::uint64_t rays = 0, paths = 0;
   auto estimate = [&](const AreaPass& ap) {
     paths = 0;
-    for (int p = 0; p < np; ++p) paths += static_cast<std::uint64_t>(ap.n[static_cast<size_t>(p)]) * kReplicates;
+    for (int p = 0; p < np; ++p) paths += static_cast<std::uint64_t>(ap.n[static_cast<size_t>(p)]) * kStreams;
     for (int b = 0; b < nb; ++b) {
-      double rep_i[kReplicates] = {};
-      for (int r = 0; r < kReplicates; ++r)
-        for (int p = 0; p < np; ++p) {
-          const auto n = ap.n[static_cast<size_t>(p)];
-          if (n > 0) rep_i[r] += area.area_m2(p) * ap.sum[(static_cast<size_t>(p) * kReplicates + r) * nb + b] / n;
-        }
       double mean = 0.0, var = 0.0;
-      for (double x : rep_i) mean += x;
-      mean /= kReplicates;
-      for (double x : rep_i) var += (x - mean) * (x - mean);
-      var /= static_cast<double>(kReplicates) * (kReplicates - 1);
+      for (int p = 0; p < np; ++p) {
+        const auto n = ap.n[static_cast<size_t>(p)];
+        if (cv.active(p)) mean += cv.integral_m2(p, b);
+        if (n == 0) continue;
+        // stream r's estimate of its stratum's share of the part: A_p / kBlocks × its mean
+        const double scale = area.area_m2(p) / (static_cast<double>(n) * kBlocks);
+        const BlockStats st = block_stats(&ap.sum[static_cast<size_t>(p) * kStreams * nb + b], nb, scale);
+        mean += st.mean, var += st.var;
+      }
       result.bands[static_cast<size_t>(b)] = {mean, std::sqrt(var), paths};
     }
   };
@@ -819,7 +895,7 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
   const bool adaptive = settings_.target_rel_noise > 0.0;
   for (int pass = 0;; ++pass) {
     pass_data.keep_samples = images && (!adaptive || pass + 1 >= kMaxPasses);
-    render_area_pass(ctx, cam, area, sample_key, pass, pass_data);
+    render_area_pass(ctx, cam, area, cv, sample_key, pass, pass_data);
     rays += pass_data.rays;
     pass_data.rays = 0;
     estimate(pass_data);
@@ -828,13 +904,13 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
     std::vector<double> w(static_cast<size_t>(np), 0.0);
     double wsum = 0.0, var_iid = 0.0, var_rep = 0.0;
     for (int p = 0; p < np; ++p) {
-      const double n = static_cast<double>(pass_data.n[static_cast<size_t>(p)]) * kReplicates;
+      const double n = static_cast<double>(pass_data.n[static_cast<size_t>(p)]) * kStreams;
       if (!(n > 0)) continue;
       for (int b = 0; b < nb; ++b) {
         const double ib = result.bands[static_cast<size_t>(b)].intensity_m2;
         if (!(ib > 0.0)) continue;
         double s1 = 0.0;
-        for (int r = 0; r < kReplicates; ++r) s1 += pass_data.sum[(static_cast<size_t>(p) * kReplicates + r) * nb + b];
+        for (int r = 0; r < kStreams; ++r) s1 += pass_data.sum[(static_cast<size_t>(p) * kStreams + r) * nb + b];
         const double m = s1 / n, v = std::max(0.0, pass_data.sum2[static_cast<size_t>(p) * nb + b] / n - m * m);
         w[static_cast<size_t>(p)] = std::max(w[static_cast<size_t>(p)], area.area_m2(p) * std::sqrt(v) / ib);
       }
@@ -856,7 +932,7 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
     constexpr double kMargin = 2.0;
     const double gain = std::clamp(var_iid > 0.0 ? var_rep / var_iid : 1.0, 0.1, 1.0);
     double n_pilot = 0.0;
-    for (int p = 0; p < np; ++p) n_pilot += static_cast<double>(pass_data.n[static_cast<size_t>(p)]) * kReplicates;
+    for (int p = 0; p < np; ++p) n_pilot += static_cast<double>(pass_data.n[static_cast<size_t>(p)]) * kStreams;
     double n_final = std::max(kMargin * gain * std::pow(wsum / settings_.target_rel_noise, 2), n_pilot);
     n_final = std::min(n_final, static_cast<double>(settings_.max_spp) * W * H);
     // Spread: 70% by Neyman, 30% as the pilot was spread (by area and guessed intensity), so a
@@ -864,12 +940,12 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
     // samples than it had in the pilot.
     std::vector<double> pilot_share(static_cast<size_t>(np), 0.0);
     for (int p = 0; p < np; ++p)
-      pilot_share[static_cast<size_t>(p)] = static_cast<double>(pass_data.n[static_cast<size_t>(p)]) * kReplicates / n_pilot;
+      pilot_share[static_cast<size_t>(p)] = static_cast<double>(pass_data.n[static_cast<size_t>(p)]) * kStreams / n_pilot;
     for (int p = 0; p < np; ++p) {
       if (!(area.area_m2(p) > 0.0)) continue;
       const double share = 0.7 * w[static_cast<size_t>(p)] / wsum + 0.3 * pilot_share[static_cast<size_t>(p)];
       pass_data.n[static_cast<size_t>(p)] =
-          std::max(pass_data.n[static_cast<size_t>(p)], static_cast<std::uint32_t>(std::ceil(n_final * share / kReplicates)));
+          std::max(pass_data.n[static_cast<size_t>(p)], static_cast<std::uint32_t>(std::ceil(n_final * share / kStreams)));
     }
   }
   if (adaptive)
@@ -889,22 +965,23 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
 void PathTracer::export_area_images(const AreaPass& ap, const ProjectedArea& area, const OrthoCamera& cam,
                                     FrameImages& out) const {
   // Each sample splats its share of the estimate into the pixel its point projects to; a
-  // pixel's variance comes from the scatter of its kReplicates per-stream estimates.
+  // pixel's variance comes from the spread of its per-stream estimates within each stratum, as
+  // the intensity's does (block_stats).
   const int nb = n_bands_, np = area.parts();
   const auto npix = static_cast<size_t>(cam.width) * cam.height;
   const double a_pix = cam.pixel_m * cam.pixel_m;
-  std::vector<double> t(static_cast<size_t>(kReplicates) * npix * nb, 0.0);  // [rep][pixel][band]
+  std::vector<double> t(npix * kStreams * nb, 0.0);  // [pixel][stream][band]
   out.samples.assign(npix, 0);
   std::uint64_t k = 0;
   for (int p = 0; p < np; ++p) {
     const auto n = ap.n[static_cast<size_t>(p)];
-    const double w = n > 0 ? area.area_m2(p) / n / a_pix : 0.0;  // one stream's estimate of the pixel mean
-    for (int r = 0; r < kReplicates; ++r)
+    const double w = n > 0 ? area.area_m2(p) / n / a_pix : 0.0;  // one stream's estimate of the pixel mean, × kBlocks
+    for (int r = 0; r < kStreams; ++r)
       for (std::uint32_t j = 0; j < n; ++j, ++k) {
         const std::uint32_t pix = ap.pixel[k];
         ++out.samples[pix];
         for (int b = 0; b < nb; ++b)
-          t[(static_cast<size_t>(r) * npix + pix) * nb + b] += w * ap.value[k * static_cast<std::uint64_t>(nb) + b];
+          t[(static_cast<size_t>(pix) * kStreams + r) * nb + b] += w * ap.value[k * static_cast<std::uint64_t>(nb) + b];
       }
   }
   out.width = cam.width;
@@ -915,12 +992,9 @@ void PathTracer::export_area_images(const AreaPass& ap, const ProjectedArea& are
   out.variance.assign(static_cast<size_t>(nb), std::vector<float>(npix));
   for (int b = 0; b < nb; ++b)
     for (size_t pix = 0; pix < npix; ++pix) {
-      double m = 0.0, v = 0.0;
-      for (int r = 0; r < kReplicates; ++r) m += t[(static_cast<size_t>(r) * npix + pix) * nb + b];
-      m /= kReplicates;
-      for (int r = 0; r < kReplicates; ++r) v += std::pow(t[(static_cast<size_t>(r) * npix + pix) * nb + b] - m, 2);
-      out.radiance[static_cast<size_t>(b)][pix] = static_cast<float>(m);
-      out.variance[static_cast<size_t>(b)][pix] = static_cast<float>(v / (static_cast<double>(kReplicates) * (kReplicates - 1)));
+      const BlockStats st = block_stats(&t[pix * kStreams * nb + b], nb, 1.0 / kBlocks);
+      out.radiance[static_cast<size_t>(b)][pix] = static_cast<float>(st.mean);
+      out.variance[static_cast<size_t>(b)][pix] = static_cast<float>(st.var);
     }
 }
 

@@ -17,6 +17,7 @@
 
 #include "dynamics/core/constants.hpp"
 #include "renderer/integrator/camera.hpp"
+#include "renderer/integrator/direct_control_variate.hpp"
 #include "renderer/integrator/glint_faces.hpp"
 #include "renderer/integrator/projected_area.hpp"
 #include "renderer/integrator/render_engine.hpp"
@@ -80,13 +81,16 @@ class PathTracer final : public RenderEngine {
   /// One pass of projected-area sampling (projected_area.hpp): pass.n[part] samples per
   /// replicate stream of each part, scrambled by (seed, epoch, part, replicate, pass), in
   /// parallel chunks reduced in a fixed order.
+  /// Each sample carries L − c(x) of the control variate `cv` (its parts that have one).
   void render_area_pass(const EpochContext& ctx, const OrthoCamera& cam, const ProjectedArea& area,
-                        SampleKey sample_key, int pass, AreaPass& out) const;
+                        const DirectControlVariate& cv, SampleKey sample_key, int pass, AreaPass& out) const;
 
-  /// Per part, the triangles' guessed unshadowed direct radiance as the area sampler's importance.
   void collect_mirror_planes();
   void collect_glint_faces();
-  void set_facet_importance(const PosedScene& posed, const Vec3& obs_dir, const Vec3& sun_dir, ProjectedArea& area) const;
+  /// Per part, the triangles' guessed unshadowed direct radiance as the area sampler's
+  /// importance, and its smooth BRDF term's share as the control variate.
+  void set_facet_importance(const EpochContext& ctx, const OrthoCamera& cam, const Vec3& obs_dir, const Vec3& sun_dir,
+                            ProjectedArea& area, DirectControlVariate& cv) const;
 
   /// Radiance, variance and sample-count images splatted from an area pass's samples.
   void export_area_images(const AreaPass& pass, const ProjectedArea& area, const OrthoCamera& cam,

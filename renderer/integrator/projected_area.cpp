@@ -109,7 +109,8 @@ ProjectedArea::Point ProjectedArea::sample(int part, double u1, double u2) const
   const PartTriangles& t = (*parts_)[static_cast<size_t>(part)];
   const Eigen::Vector3d x_part = t.p0[i].cast<double>() + s * (1.0 - u2) * t.e1[i].cast<double>() +
                                  s * u2 * t.e2[i].cast<double>();
-  return {posed_->body_from_part(part) * x_part, t.prim[i], importance ? weight_[static_cast<size_t>(part)][i] : 1.0};
+  return {posed_->body_from_part(part) * x_part, t.prim[i], static_cast<unsigned>(i), static_cast<float>(s * (1.0 - u2)),
+          static_cast<float>(s * u2), importance ? weight_[static_cast<size_t>(part)][i] : 1.0};
 }
 
 }  // namespace glint::render

@@ -33,6 +33,11 @@ class ProjectedArea {
 
   int parts() const { return static_cast<int>(cdf_.size()); }
   double area_m2(int part) const { return cdf_[static_cast<size_t>(part)].empty() ? 0.0 : cdf_[static_cast<size_t>(part)].back(); }
+  /// [m²] projected area of triangle i (PartTriangles order) of `part`; 0 if it faces away.
+  double triangle_area_m2(int part, size_t i) const {
+    const std::vector<double>& c = cdf_[static_cast<size_t>(part)];
+    return c[i] - (i ? c[i - 1] : 0.0);
+  }
   double total_m2() const;
 
   /// Importance over the triangles of `part` (in PartTriangles order): afterwards triangle i
@@ -47,6 +52,8 @@ class ProjectedArea {
   struct Point {
     Eigen::Vector3d x_body;  ///< [m]
     unsigned prim;           ///< triangle index in the part's mesh
+    unsigned tri;            ///< triangle index in PartTriangles order
+    float b1, b2;            ///< barycentric coordinates of the triangle's vertices 1 and 2
     double weight;           ///< density ratio (area density / sampling density): 1 without importance
   };
   /// A point of `part` (area_m2(part) > 0), uniform in projected area within its triangle; u1

@@ -28,6 +28,9 @@ class AshikhminShirley final : public BxDF {
   double pdf(const Vec3& wo, const Vec3& wi) const override;
   Spectrum f_pdf(const Vec3& wo, const Vec3& wi, double& pdf_out) const override;
   bool uses_lobe_sample() const override { return p_specular_ > 0.0 && p_specular_ < 1.0; }
+  Spectrum f_smooth(const Vec3& wo, const Vec3& wi) const override {
+    return has_diffuse_ ? f_diffuse(wo, wi) : Spectrum();
+  }
 
   /// The two terms separately (tests check the diffuse albedo's closed form).
   Spectrum f_diffuse(const Vec3& wo, const Vec3& wi) const;

@@ -39,6 +39,10 @@ class BxDF {
     pdf_out = pdf(wo, wi);
     return f(wo, wi);
   }
+  /// The part of f that varies slowly with direction (a diffuse term; zero by default): it
+  /// is smooth over the Sun's disk and across a facet, so the unshadowed direct light it gives
+  /// serves the path tracer as a control variate (direct_control_variate.hpp).
+  virtual Spectrum f_smooth(const Vec3&, const Vec3&) const { return {}; }
 };
 
 using glint::kPi;

@@ -15,6 +15,7 @@ class Lambert final : public BxDF {
   std::optional<Vec3> sample_wi(const Vec3& wo, double uc, double u1, double u2) const override;
   double pdf(const Vec3& wo, const Vec3& wi) const override;
   bool uses_lobe_sample() const override { return false; }
+  Spectrum f_smooth(const Vec3& wo, const Vec3& wi) const override { return f(wo, wi); }
 
  private:
   Spectrum albedo_;

@@ -137,7 +137,9 @@ TEST_CASE("the reported 1σ matches the scatter over seeds (ratio 0.6–1.6)", "
 
 TEST_CASE("adaptive mode reaches the target noise", "[estimator]") {
   const auto lib = library();
-  const Model sphere = make_sphere(1.0, 4, "lambert50");
+  // Glossy and wrinkled: a Lambertian sphere's direct light is the control variate's, nearly
+  // exact from the pilot on, so it would not need a second pass.
+  const Model sphere = make_sphere(1.0, 4, "glossy");
   RenderSettings s;
   s.spp = 2;
   s.resolution = 32;
