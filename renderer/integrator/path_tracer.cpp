@@ -611,7 +611,9 @@ void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& ca
   std::vector<std::uint64_t> task_rays(tasks.size(), 0);
   const double tol = 1e-5 * std::max(1.0, cam.pixel_m * std::max(cam.width, cam.height));
   const Vec3 dir = -cam.w;
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, tasks.size(), 1), [&](const tbb::blocked_range<size_t>& range) {
+  // tiny streams (a few samples each, at small budgets) go to the threads in groups
+  const size_t grain = std::max<size_t>(1, static_cast<size_t>(kChunk / std::max<std::uint64_t>(1, n_total / std::max<size_t>(1, tasks.size()))));
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, tasks.size(), grain), [&](const tbb::blocked_range<size_t>& range) {
     for (size_t ti = range.begin(); ti != range.end(); ++ti) {
       const Task& t = tasks[ti];
       const std::uint64_t stream = static_cast<std::uint64_t>(t.part) * kStreams + static_cast<std::uint64_t>(t.rep);
@@ -691,20 +693,19 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
     double importance = 0.0;
     Spectrum smooth;
   };
-  std::vector<double> l_hat;
-  std::vector<DirectControlVariate::VertexValues> cv_values;
-  std::vector<char> probe;
+  const auto np = static_cast<size_t>(area.parts());
+  std::vector<std::vector<double>> l_hat(np);
+  std::vector<std::vector<DirectControlVariate::VertexValues>> cv_values(np);
+  std::vector<std::pair<int, size_t>> probes;  // (part, triangle): has a control variate to check
   std::vector<std::pair<int, Guess>> vertex_cache;  // [vertex]: (material, its guess at its normal)
   for (int p = 0; p < area.parts(); ++p) {
     if (!(area.area_m2(p) > 0.0)) continue;
     const PartBVH& part = scene_.parts()[static_cast<size_t>(p)];
     const PartTriangles& pt = triangles_[static_cast<size_t>(p)];
     const Eigen::Matrix3d& rot = posed.rotation(p);
-    l_hat.assign(pt.prim.size(), 0.0);
-    cv_values.assign(pt.prim.size(), {});
-    probe.assign(pt.prim.size(), 0);  // [triangle]: has a control variate to check
+    l_hat[static_cast<size_t>(p)].assign(pt.prim.size(), 0.0);
+    cv_values[static_cast<size_t>(p)].assign(pt.prim.size(), {});
     vertex_cache.assign(part.normals.size(), {-1, {}});
-    bool any_smooth = false;
     for (size_t i = 0; i < pt.prim.size(); ++i) {
       const unsigned prim = pt.prim[i];
       const TriangleInfo& tri = part.triangles[prim];
@@ -738,10 +739,11 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
         for (int b = 0; b < n_bands_; ++b) g.importance = std::max(g.importance, static_cast<double>(f[b]));
         return g;
       };
-      auto& cv_i = cv_values[i];
+      auto& cv_i = cv_values[static_cast<size_t>(p)][i];
+      double& l_hat_i = l_hat[static_cast<size_t>(p)][i];
       if (part.normals.empty()) {
         const Guess g = value(tri.normal_part.cast<double>());
-        l_hat[i] = g.importance;
+        l_hat_i = g.importance;
         cv_i = {g.smooth, g.smooth, g.smooth};
       } else {  // per vertex, once per material (a vertex is shared by ~6 triangles)
         const auto& ix = part.indices[prim];
@@ -756,21 +758,31 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
             if (c.first != tri.material) c = {tri.material, value(nv)};
             g = c.second;
           }
-          l_hat[i] += g.importance / 3.0;
+          l_hat_i += g.importance / 3.0;
           cv_i[static_cast<size_t>(k)] = g.smooth;
         }
       }
+      bool smooth = false;
       for (const Spectrum& s : cv_i)
-        for (int b = 0; b < n_bands_; ++b)
-          if (s[b] > 0.0f) probe[i] = 1;
+        for (int b = 0; b < n_bands_; ++b) smooth = smooth || s[b] > 0.0f;
+      if (smooth) probes.push_back({p, i});
     }
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, pt.prim.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t i = r.begin(); i != r.end(); ++i)
-        if (probe[i] && !seen_and_lit(p, pt, i, posed.rotation(p) * pt.normal[i].cast<double>())) probe[i] = 0, cv_values[i] = {};
-    });
-    for (char x : probe) any_smooth = any_smooth || x;
-    area.set_importance(p, l_hat, kImportanceFloor);
-    if (any_smooth) cv.set(p, std::move(cv_values), area);
+  }
+  // every part's probes in one parallel loop (a loop per part cost more than its rays)
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, probes.size(), 32), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t k = r.begin(); k != r.end(); ++k) {
+      const auto [p, i] = probes[k];
+      const PartTriangles& pt = triangles_[static_cast<size_t>(p)];
+      if (!seen_and_lit(p, pt, i, posed.rotation(p) * pt.normal[i].cast<double>())) cv_values[static_cast<size_t>(p)][i] = {};
+    }
+  });
+  for (int p = 0; p < area.parts(); ++p) {
+    if (!(area.area_m2(p) > 0.0)) continue;
+    area.set_importance(p, l_hat[static_cast<size_t>(p)], kImportanceFloor);
+    bool any_smooth = false;
+    for (const auto& v : cv_values[static_cast<size_t>(p)])
+      for (int b = 0; b < n_bands_; ++b) any_smooth = any_smooth || v[0][b] > 0.0f || v[1][b] > 0.0f || v[2][b] > 0.0f;
+    if (any_smooth) cv.set(p, std::move(cv_values[static_cast<size_t>(p)]), area);
   }
 }
 
