@@ -7,10 +7,12 @@
 //       writes DIR/part_<i>.ply (body-frame triangles, vertex normals where the model has them)
 //       and DIR/views.json (per view: Sun and observer directions, Glint's orthographic frame)
 //   bench_lambert_goes [glint] [--seeds N] [--ref-seeds R] [--threads T] [--resolution R] [--spp a,b,..]
-//                      [--depth D] [--views 0,3]
+//                      [--depth D] [--views 0,3] [--targets t1,t2,.. [--pilot P]]
 //       per view: an unbiased reference (mean of R renders at res 128 spp 256, seeds disjoint
 //       from the judged ones), then per spp the true rms relative error over N seeds, the mean
-//       render time and the time to a true 1% (t × (err/1%)², reference noise removed). JSON.
+//       render time and the time to a true 1% (t × (err/1%)², reference noise removed); with
+//       --targets, the same for adaptive mode at each target relative σ from a P-spp pilot
+//       (default 2; max_spp 4096), as the series "adaptive pilot P". JSON.
 #include <tbb/global_control.h>
 
 #include <chrono>
@@ -108,7 +110,13 @@ int do_export(const std::string& dir, int resolution) {
   return 0;
 }
 
-int do_glint(int seeds, int ref_seeds, int resolution, int depth, const std::set<size_t>& only_views, const std::vector<int>& spps) {
+struct Judged {
+  int spp;
+  double target;  // adaptive target relative σ, 0 for fixed spp
+};
+
+int do_glint(int seeds, int ref_seeds, int resolution, int depth, const std::set<size_t>& only_views,
+             const std::vector<Judged>& judged) {
   const Model model = resolve_model(GLINT_ASSETS_DIR, "goes8", "model");
   const Pose pose = pose_model(model);
   const MaterialLibrary lib = lambert_library(model);
@@ -134,9 +142,10 @@ int do_glint(int seeds, int ref_seeds, int resolution, int depth, const std::set
     std::printf("%s  {\"view\": %zu, \"reference_m2\": %.10g, \"reference_rel_se\": %.3g, \"runs\": [", first ? "" : ",\n", i,
                 ref, ref_rel_se);
     first = false;
-    for (size_t k = 0; k < spps.size(); ++k) {
+    for (size_t k = 0; k < judged.size(); ++k) {
       RenderSettings s = base;
-      s.resolution = resolution, s.spp = spps[k];
+      s.resolution = resolution, s.spp = judged[k].spp;
+      if (judged[k].target > 0) s.target_rel_noise = judged[k].target, s.max_spp = 4096;
       const PathTracer pt(model, lib, s);
       double e2 = 0, t_s = 0;
       for (int j = 0; j < seeds; ++j) {
@@ -147,8 +156,12 @@ int do_glint(int seeds, int ref_seeds, int resolution, int depth, const std::set
       }
       const double err = std::sqrt(std::max(0.0, e2 / seeds - ref_rel_se * ref_rel_se));
       const double ms = 1e3 * t_s / seeds;
-      std::printf("%s{\"spp\": %d, \"true_rel_err\": %.5g, \"ms\": %.4g, \"time_to_1pct_ms\": %.4g}", k ? ", " : "",
-                  spps[k], err, ms, ms * std::pow(err / 0.01, 2));
+      char series[64] = "";
+      if (judged[k].target > 0)
+        std::snprintf(series, sizeof series, "\"sampler\": \"adaptive pilot %d\", \"target\": %g, ", judged[k].spp,
+                      judged[k].target);
+      std::printf("%s{%s\"spp\": %d, \"true_rel_err\": %.5g, \"ms\": %.4g, \"time_to_1pct_ms\": %.4g}", k ? ", " : "",
+                  series, judged[k].spp, err, ms, ms * std::pow(err / 0.01, 2));
     }
     std::printf("]}");
     std::fflush(stdout);
@@ -176,6 +189,8 @@ int main(int argc, char** argv) {
   int seeds = 24, ref_seeds = 8, threads = 2, resolution = 64, depth = 4;
   std::set<size_t> only_views;  // --views 0,3: these views only (their indices stay as in views())
   std::vector<int> spps{2, 4, 16};
+  std::vector<double> targets;
+  int pilot = 2;
   for (int i = i0; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string("0"); };
@@ -192,6 +207,11 @@ int main(int argc, char** argv) {
       spps.clear();
       std::stringstream ss(next());
       for (std::string t; std::getline(ss, t, ',');) spps.push_back(std::stoi(t));
+    } else if (a == "--targets") {
+      std::stringstream ss(next());
+      for (std::string t; std::getline(ss, t, ',');) targets.push_back(std::stod(t));
+    } else if (a == "--pilot") {
+      pilot = std::stoi(next());
     } else {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
       return 2;
@@ -199,7 +219,10 @@ int main(int argc, char** argv) {
   }
   tbb::global_control gc(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
   if (cmd == "export") return do_export(dir, resolution);
-  if (cmd == "glint") return do_glint(seeds, ref_seeds, resolution, depth, only_views, spps);
+  std::vector<Judged> judged;
+  for (int spp : spps) judged.push_back({spp, 0.0});
+  for (double t : targets) judged.push_back({pilot, t});
+  if (cmd == "glint") return do_glint(seeds, ref_seeds, resolution, depth, only_views, judged);
   std::fprintf(stderr, "unknown command %s\n", cmd.c_str());
   return 2;
 }
