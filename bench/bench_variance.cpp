@@ -339,13 +339,19 @@ int main(int argc, char** argv) {
     rows.push_back(std::move(row));
   }
 
-  // Distributions over geometries.
-  std::printf("\nsummary over %zu geometries (%d seeds each, reference %d seeds at res %d spp %d):\n", rows.size(),
-              seeds, ref_seeds, ref_s.resolution, ref_s.spp);
+  // Distributions over geometries. A row whose reference is itself uncertain by more than
+  // kMaxRefSe cannot be judged (its "true error" is mostly the reference's): left out, counted.
+  constexpr double kMaxRefSe = 0.1;
+  size_t unjudged = 0;
+  for (const auto& r : rows) unjudged += r.ref_rel_se > kMaxRefSe;
+  std::printf("\nsummary over %zu geometries (%d seeds each, reference %d seeds at res %d spp %d; %zu more left out: "
+              "reference standard error > %.0f%%):\n",
+              rows.size() - unjudged, seeds, ref_seeds, ref_s.resolution, ref_s.spp, unjudged, 100 * kMaxRefSe);
   for (size_t m = 0; m < modes.size(); ++m) {
     std::vector<double> ratio, goes_true, goes_t1, lambert_t1, goes_t1_cpu, lambert_t1_cpu;
     int in_band = 0, below_third = 0;
     for (const auto& r : rows) {
+      if (r.ref_rel_se > kMaxRefSe) continue;
       ratio.push_back(r.ratio[m]);
       in_band += r.ratio[m] >= 0.6 && r.ratio[m] <= 1.6;
       below_third += r.ratio[m] > 3.0;  // reported σ below a third of the true error

@@ -13,6 +13,16 @@ inline Eigen::Vector3d dir_deg(double theta_deg, double phi_deg) {
   return {std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)};
 }
 
+/// Appends the quad a b c d (counter-clockwise about its normal) to `part` as two triangles.
+inline void add_quad(Part& part, const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c,
+                     const Eigen::Vector3f& d, std::uint16_t material = 0) {
+  const auto i = static_cast<std::uint32_t>(part.mesh.positions.size());
+  part.mesh.positions.insert(part.mesh.positions.end(), {a, b, c, d});
+  part.mesh.triangles.push_back({i, i + 1, i + 2});
+  part.mesh.triangles.push_back({i, i + 2, i + 3});
+  part.mesh.material_of_triangle.insert(part.mesh.material_of_triangle.end(), {material, material});
+}
+
 /// Two unit squares meeting at a right angle along the y axis, in one open part: A in z = 0
 /// (normal +z, material_a) and B in x = 0 (normal +x, material_b).
 inline Model right_angle_corner(const std::string& name, const std::string& material_a, const std::string& material_b) {
@@ -22,15 +32,8 @@ inline Model right_angle_corner(const std::string& name, const std::string& mate
   Part part;
   part.name = "corner";
   part.closed = false;
-  auto quad = [&](Eigen::Vector3f a, Eigen::Vector3f b, Eigen::Vector3f c, Eigen::Vector3f d, std::uint16_t mat) {
-    const auto i = static_cast<std::uint32_t>(part.mesh.positions.size());
-    part.mesh.positions.insert(part.mesh.positions.end(), {a, b, c, d});
-    part.mesh.triangles.push_back({i, i + 1, i + 2});
-    part.mesh.triangles.push_back({i, i + 2, i + 3});
-    part.mesh.material_of_triangle.insert(part.mesh.material_of_triangle.end(), {mat, mat});
-  };
-  quad({0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, 0);  // A, normal +z
-  quad({0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1}, 1);  // B, normal +x
+  add_quad(part, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, 0);  // A, normal +z
+  add_quad(part, {0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1}, 1);  // B, normal +x
   corner.parts.push_back(std::move(part));
   return corner;
 }

@@ -97,15 +97,8 @@ TEST_CASE("with the control variate a lit, seen Lambertian plate is exact, and o
   Part part;
   part.name = "plates";
   part.closed = false;
-  auto quad = [&](Eigen::Vector3f a, Eigen::Vector3f b, Eigen::Vector3f c, Eigen::Vector3f d) {
-    const auto i = static_cast<std::uint32_t>(part.mesh.positions.size());
-    part.mesh.positions.insert(part.mesh.positions.end(), {a, b, c, d});
-    part.mesh.triangles.push_back({i, i + 1, i + 2});
-    part.mesh.triangles.push_back({i, i + 2, i + 3});
-    part.mesh.material_of_triangle.insert(part.mesh.material_of_triangle.end(), {0, 0});
-  };
-  quad({0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
-  quad({0, 0, 0.5f}, {0.6f, 0, 0.5f}, {0.6f, 1, 0.5f}, {0, 1, 0.5f});
+  add_quad(part, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
+  add_quad(part, {0, 0, 0.5f}, {0.6f, 0, 0.5f}, {0.6f, 1, 0.5f}, {0, 1, 0.5f});
   two.parts.push_back(std::move(part));
   s.spp = 16;
   const auto engine = make_path_tracer(two, lib, s);

@@ -9,8 +9,10 @@
 #include "renderer/integrator/glint_faces.hpp"
 #include "renderer/model/articulation.hpp"
 #include "renderer/scene/primitives.hpp"
+#include "scene_builders.hpp"
 
 using namespace glint::render;
+using glint::render::test::add_quad;
 using Eigen::Vector3d;
 
 namespace {
@@ -31,15 +33,8 @@ Model two_squares() {
   Part part;
   part.name = "panels";
   part.closed = false;
-  auto quad = [&](Eigen::Vector3f a, Eigen::Vector3f b, Eigen::Vector3f c, Eigen::Vector3f d) {
-    const auto i = static_cast<std::uint32_t>(part.mesh.positions.size());
-    part.mesh.positions.insert(part.mesh.positions.end(), {a, b, c, d});
-    part.mesh.triangles.push_back({i, i + 1, i + 2});
-    part.mesh.triangles.push_back({i, i + 2, i + 3});
-    part.mesh.material_of_triangle.insert(part.mesh.material_of_triangle.end(), {0, 0});
-  };
-  quad({0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
-  quad({2, 0, 0}, {2, 0, 1}, {2, 1, 1}, {2, 1, 0});
+  add_quad(part, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
+  add_quad(part, {2, 0, 0}, {2, 0, 1}, {2, 1, 1}, {2, 1, 0});
   m.parts.push_back(std::move(part));
   return m;
 }
