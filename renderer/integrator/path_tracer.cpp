@@ -230,6 +230,15 @@ inline bool occluded(RTCScene scene, const Vec3& o, const Vec3& d,
   return r.tfar < 0.0f;
 }
 
+/// Whether the observer sees body-frame point x as the first surface on its ray through the
+/// orthographic frame: nothing nearer than x, less 10⁻⁵ of the frame size for coplanar faces.
+/// t_out: the ray's length from the frame's origin plane to x.
+inline bool seen_first(RTCScene scene, const OrthoCamera& cam, const Vec3& x, double& t_out) {
+  const double tol = 1e-5 * std::max(1.0, cam.pixel_m * std::max(cam.width, cam.height));
+  t_out = cam.depth_m - x.dot(cam.w);
+  return !occluded(scene, x + cam.w * t_out, -cam.w, static_cast<float>(t_out - tol));
+}
+
 }  // namespace
 
 PathTracer::PathTracer(const Model& model, const MaterialLibrary& library, const RenderSettings& settings,
@@ -609,7 +618,6 @@ void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& ca
   }
   std::vector<double> task_sum(tasks.size() * static_cast<size_t>(nb) * 2, 0.0);  // [task][band][Σ, Σ²]
   std::vector<std::uint64_t> task_rays(tasks.size(), 0);
-  const double tol = 1e-5 * std::max(1.0, cam.pixel_m * std::max(cam.width, cam.height));
   const Vec3 dir = -cam.w;
   // tiny streams (a few samples each, at small budgets) go to the threads in groups
   const size_t grain = std::max<size_t>(1, static_cast<size_t>(kChunk / std::max<std::uint64_t>(1, n_total / std::max<size_t>(1, tasks.size()))));
@@ -627,14 +635,15 @@ void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& ca
         const PixelSampler ps(key, j);
         const Sample2 u = ps.get2d(0);
         const ProjectedArea::Point pt = area.sample(t.part, (block + u.x) * (1.0 / kBlocks), u.y);
-        const double t_expect = cam.depth_m - pt.x_body.dot(cam.w);
+        double t_expect;
+        const bool seen = seen_first(ctx.scene, cam, pt.x_body, t_expect);
         const Vec3 org = pt.x_body + cam.w * t_expect;
         Spectrum L;
         ++rays;
         // The sample counts only if its point is the first surface the observer sees there:
         // nothing nearer than it (less a tolerance for coplanar faces). Then the point itself
         // is the first hit, and an occlusion query (any hit, early out) does.
-        if (!occluded(ctx.scene, org, dir, static_cast<float>(t_expect - tol))) {
+        if (seen) {
           const Hit h{t_expect, static_cast<unsigned>(t.part), pt.prim, pt.b1, pt.b2};
           L = li_from_hit(ctx, org, dir, h, ps, rays) * static_cast<float>(pt.weight);
         }
@@ -682,12 +691,10 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
   // L is 0 and c would add the noise it removes elsewhere.
   const PosedScene& posed = *ctx.posed;
   const double sin_sun = std::sin(kSunAngularRadiusRad);
-  const double tol = 1e-5 * std::max(1.0, cam.pixel_m * std::max(cam.width, cam.height));
   auto seen_and_lit = [&](int p, const PartTriangles& pt, size_t i, const Vec3& ng) {
     const Vec3 x = posed.body_from_part(p) * (pt.p0[i] + (pt.e1[i] + pt.e2[i]) / 3.0f).cast<double>();
-    const double t = cam.depth_m - x.dot(cam.w);
-    return !occluded(ctx.scene, x + cam.w * t, -cam.w, static_cast<float>(t - tol)) &&
-           !occluded(ctx.scene, x + ng * ctx.eps, sun_dir);
+    double t;
+    return seen_first(ctx.scene, cam, x, t) && !occluded(ctx.scene, x + ng * ctx.eps, sun_dir);
   };
   struct Guess {
     double importance = 0.0;
