@@ -9,7 +9,9 @@
 
 #include "dynamics/core/error.hpp"
 #include "renderer/integrator/camera.hpp"
+#include "renderer/integrator/mirror_guides.hpp"
 #include "renderer/material/wrinkle_slopes.hpp"
+#include "renderer/sampling/cone_sampler.hpp"
 #include "renderer/sampling/sampler.hpp"
 #include "renderer/sampling/sincos.hpp"
 
@@ -64,23 +66,6 @@ inline double power_heuristic(double a, double b) {
   return a2 / (a2 + b2);
 }
 
-/// Uniform direction in a cone of directions, with its solid-angle pdf.
-struct ConeSampler {
-  ShadingFrame frame;
-  double cos_max = 1.0, pdf = 0.0;
-  ConeSampler() = default;
-  ConeSampler(const Vec3& axis, double cos_max_) : frame(ShadingFrame::from_normal(axis)), cos_max(cos_max_) {
-    pdf = 1.0 / (2.0 * kPi * (1.0 - cos_max));
-  }
-  Vec3 sample(double u1, double u2) const {
-    const double c = 1.0 - u1 * (1.0 - cos_max);
-    const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
-    const SinCos phi = sincos_turns(u2);  // azimuth 2π u2
-    return frame.from_local(Vec3(s * phi.c, s * phi.s, c));
-  }
-  bool contains(const Vec3& d) const { return d.dot(frame.z) >= cos_max; }
-};
-
 struct EarthLight {
   ConeSampler cone;
   Vec3 centre;        // Earth centre in units of the Earth radius, from the object
@@ -106,7 +91,7 @@ struct Hit {
 };
 
 // Up to this many mirror images of the Sun guide the path's continuation (li_from_hit).
-constexpr int kMaxMirrors = 4;
+constexpr int kMaxMirrors = VertexMirrors::kMax;
 // Share of continuation directions drawn toward a mirror image instead of from the BRDF.
 constexpr double kMirrorGuideShare = 0.25;
 // Share drawn toward a point on a lit glossy face (glint_faces.hpp).
@@ -123,30 +108,26 @@ struct EpochContext {
   double eps;           // [m] ray-origin offset
   int max_depth;
   // The Sun seen in each lit near-mirror face: the cone of directions (from anywhere) along
-  // which a ray that meets the face is sent on to the Sun by it.
-  std::array<ConeSampler, kMaxMirrors> mirrors{};
+  // which a ray that meets the face is sent on to the Sun by it, and the face's extent.
+  std::array<MirrorImage, kMaxMirrors> mirrors{};
   int n_mirrors = 0;
   // The lit glossy faces, sampled by area (secondary sources: their glints).
   EpochGlintFaces glints;
 
   struct Shares { double cones, glints; };
-  /// The guided shares of the continuation (the rest is BRDF sampling).
-  Shares shares() const {
-    return {n_mirrors > 0 ? kMirrorGuideShare : 0.0, glints.size() > 0 ? kGlintGuideShare : 0.0};
+  /// The guided shares of the continuation from a point that can aim at the mirror images vm
+  /// (the rest is BRDF sampling).
+  Shares shares(const VertexMirrors& vm) const {
+    return {vm.size() > 0 ? kMirrorGuideShare : 0.0, glints.size() > 0 ? kGlintGuideShare : 0.0};
   }
   // Solid-angle pdf of the continuation direction wi from x: the defensive mixture of BRDF
-  // sampling (pdf_brdf), uniform cones toward the mirror images and points on the lit glossy
-  // faces. Unbiased for any lists (the BRDF part covers every direction); the MIS weights
-  // against the Sun use this same pdf.
-  double continuation_pdf(double pdf_brdf, const Vec3& wi, const Vec3& x) const {
-    const Shares sh = shares();
+  // sampling (pdf_brdf), directions toward the mirror images (mirror_guides.hpp) and points on
+  // the lit glossy faces. Unbiased for any lists (the BRDF part covers every direction); the
+  // MIS weights against the Sun use this same pdf.
+  double continuation_pdf(double pdf_brdf, const Vec3& wi, const Vec3& x, const VertexMirrors& vm) const {
+    const Shares sh = shares(vm);
     double pdf = (1.0 - sh.cones - sh.glints) * pdf_brdf;
-    if (sh.cones > 0.0) {
-      double cones = 0.0;
-      for (int k = 0; k < n_mirrors; ++k)
-        if (mirrors[static_cast<size_t>(k)].contains(wi)) cones += mirrors[static_cast<size_t>(k)].pdf;
-      pdf += sh.cones * cones / n_mirrors;
-    }
+    if (sh.cones > 0.0) pdf += sh.cones * vm.pdf(wi);
     if (sh.glints > 0.0) pdf += sh.glints * glints.pdf(x, wi);
     return pdf;
   }
@@ -158,6 +139,7 @@ struct Interaction {
   Vec3 p_off;                          // the hit point pushed off the surface along ng
   ShadingFrame frame;                  // shading frame: interpolated normal, then wrinkles
   Vec3 wo_l;                           // wo in the shading frame
+  VertexMirrors mirrors;               // the Sun's mirror images worth aiming at from p_off
   const BxDF* bxdf;
   bool lobe_sample;                    // the BxDF uses the lobe-choice sample
   // Statistical wrinkles (null: none, or explicit): the field's axes around the unperturbed
@@ -276,7 +258,7 @@ void PathTracer::collect_mirror_planes() {
   // face → another surface → observer is the interreflection that BRDF sampling at the other
   // surface finds only by chance. (Glossy wrinkled MLI and Kapton panels were tried too: their
   // cones are ~30° wide and the harness showed no gain.)
-  struct Group { int part; Eigen::Vector3d n; double half_angle, area; };
+  struct Group { int part; Eigen::Vector3d n; double half_angle, area; Eigen::AlignedBox3d box; std::vector<Eigen::Vector3d> v; };
   std::vector<Group> groups;
   for (size_t p = 0; p < triangles_.size(); ++p) {
     const PartTriangles& pt = triangles_[p];
@@ -291,13 +273,25 @@ void PathTracer::collect_mirror_planes() {
       const Eigen::Vector3d n = pt.normal[i].cast<double>().normalized();
       auto g = std::find_if(groups.begin(), groups.end(),
                             [&](const Group& x) { return x.part == static_cast<int>(p) && x.n.dot(n) > 0.99999; });
-      if (g == groups.end()) groups.push_back({static_cast<int>(p), n, half_angle, pt.area_m2[i]});
-      else g->half_angle = std::max(g->half_angle, half_angle), g->area += pt.area_m2[i];
+      if (g == groups.end()) {
+        groups.push_back({static_cast<int>(p), n, half_angle, 0.0, {}, {}});
+        g = groups.end() - 1;
+      }
+      g->half_angle = std::max(g->half_angle, half_angle), g->area += pt.area_m2[i];
+      const Eigen::Vector3d p0 = pt.p0[i].cast<double>();
+      const Eigen::Vector3d p1 = p0 + pt.e1[i].cast<double>(), p2 = p0 + pt.e2[i].cast<double>();
+      for (const Eigen::Vector3d& q : {p0, p1, p2})
+        g->box.extend(q), g->v.push_back(q);
     }
   }
   std::stable_sort(groups.begin(), groups.end(), [](const Group& a, const Group& b) { return a.area > b.area; });
-  for (size_t i = 0; i < groups.size() && i < 16; ++i)
-    mirror_planes_.push_back({groups[i].part, groups[i].n, groups[i].half_angle, groups[i].area});
+  for (size_t i = 0; i < groups.size() && i < 16; ++i) {
+    const Eigen::Vector3d c = groups[i].box.center();
+    double r = 0.0;
+    for (const Eigen::Vector3d& q : groups[i].v) r = std::max(r, (q - c).norm());
+    // (a hair wider, so a direction at the face's rim is never left outside by rounding)
+    mirror_planes_.push_back({groups[i].part, groups[i].n, groups[i].half_angle, groups[i].area, c, r * (1.0 + 1e-6) + 1e-6});
+  }
 }
 
 void PathTracer::collect_glint_faces() {
@@ -361,6 +355,7 @@ bool PathTracer::interaction(const EpochContext& ctx, const Hit& h, const Vec3& 
   }
   it.ng = ng;
   it.p_off = p + ng * ctx.eps;
+  it.mirrors = VertexMirrors(ctx.mirrors.data(), ctx.n_mirrors, it.p_off);
   it.frame = ShadingFrame::from_normal_tangent(n_shade, rot.col(0));
   it.wo_l = it.frame.to_local(wo);
   it.bxdf = mat.bxdf.get();
@@ -458,7 +453,7 @@ double wrinkled_brdf_pdf_proxy(const Interaction& it, const Vec3& wi) {
 Spectrum PathTracer::wrinkled_continuation_weight(const EpochContext& ctx, const Interaction& it, const Vec3& wi_l,
                                                   const Vec3& wi, bool brdf_sampled) const {
   const double p_proxy = wrinkled_brdf_pdf_proxy(it, wi);
-  const double denom = ctx.continuation_pdf(p_proxy, wi, it.p_off);
+  const double denom = ctx.continuation_pdf(p_proxy, wi, it.p_off, it.mirrors);
   if (!(denom > 0.0)) return Spectrum();
   if (!brdf_sampled) return wrinkle_averaged_brdf_cos(it, wi, wi) * static_cast<float>(1.0 / denom);
   if (!(wi_l.z() > 0.0)) return Spectrum();
@@ -491,7 +486,7 @@ Spectrum PathTracer::sample_ld_sun(const EpochContext& ctx, const Interaction& i
   if (f.is_black()) return Spectrum();
   ++rays;
   if (occluded(ctx.scene, it.p_off, wi)) return Spectrum();
-  const double w = power_heuristic(ctx.sun.pdf, ctx.continuation_pdf(pdf_b, wi, it.p_off));
+  const double w = power_heuristic(ctx.sun.pdf, ctx.continuation_pdf(pdf_b, wi, it.p_off, it.mirrors));
   return beta * f * static_cast<float>(wi_l.z() * ctx.sun_radiance * w / ctx.sun.pdf);
 }
 
@@ -540,11 +535,12 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     const Sample2 ub = ps.get2d(base + 1);
     const Sample2 ur = (depth >= 1 || it.lobe_sample) ? ps.get2d(base + 2) : Sample2{0.0, 0.0};
     std::optional<Vec3> wi_l;
-    const auto sh = ctx.shares();
+    const auto sh = ctx.shares(it.mirrors);
     const Sample2 um = sh.cones + sh.glints > 0.0 ? ps.get2d(base + 2000) : Sample2{1.0, 0.0};
     if (um.x < sh.cones) {
-      const int k = std::min(ctx.n_mirrors - 1, static_cast<int>(um.y * ctx.n_mirrors));
-      wi_l = it.frame.to_local(ctx.mirrors[static_cast<size_t>(k)].sample(ub.x, ub.y));
+      Vec3 d;
+      if (!it.mirrors.sample(um.y, ub.x, ub.y, d)) break;
+      wi_l = it.frame.to_local(d);
       // (at a wrinkled point other normals of the field reflect into it: see below)
       if (!it.wrinkles && !(wi_l->z() > 0.0)) break;
     } else if (um.x < sh.cones + sh.glints) {
@@ -568,7 +564,7 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     } else {
       double pdf_b = 0.0;
       const Spectrum f = bxdf.f_pdf(it.wo_l, *wi_l, pdf_b);
-      prev_pdf = ctx.continuation_pdf(pdf_b, wi, it.p_off);
+      prev_pdf = ctx.continuation_pdf(pdf_b, wi, it.p_off, it.mirrors);
       if (!(prev_pdf > 0.0) || f.is_black()) break;
       if (last) {
         ++rays;
@@ -828,18 +824,20 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
   // This epoch's mirror images of the Sun: the lit faces that intercept the most sunlight
   // (area × cos incidence), at most kMaxMirrors.
   {
-    struct Lit { double power; Vec3 axis; double half_angle; };
+    struct Lit { double power; Vec3 axis; const MirrorPlane* m; };
     std::vector<Lit> lit;
     for (const MirrorPlane& m : mirror_planes_) {
       const Vec3 n = posed.rotation(m.part) * m.normal_part;
       const double c = n.dot(sun_dir);
       // A ray along d meets the face and goes on to the Sun if d reflected about n is the
       // Sun's direction: d = s − 2 (s·n) n.
-      if (c > 0.0) lit.push_back({m.area_m2 * c, sun_dir - 2.0 * c * n, m.cone_half_angle_rad});
+      if (c > 0.0) lit.push_back({m.area_m2 * c, sun_dir - 2.0 * c * n, &m});
     }
     std::stable_sort(lit.begin(), lit.end(), [](const Lit& x, const Lit& y) { return x.power > y.power; });
     for (size_t i = 0; i < lit.size() && i < static_cast<size_t>(kMaxMirrors); ++i)
-      ctx.mirrors[static_cast<size_t>(ctx.n_mirrors++)] = ConeSampler(lit[i].axis, std::cos(lit[i].half_angle));
+      ctx.mirrors[static_cast<size_t>(ctx.n_mirrors++)] = {ConeSampler(lit[i].axis, std::cos(lit[i].m->cone_half_angle_rad)),
+                                                           posed.body_from_part(lit[i].m->part) * lit[i].m->centre_part,
+                                                           lit[i].m->radius_m};
   }
   ctx.glints.select(glint_groups_, posed, sun_dir);
 

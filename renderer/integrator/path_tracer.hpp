@@ -120,6 +120,8 @@ class PathTracer final : public RenderEngine {
     Eigen::Vector3d normal_part;  // unit, part frame
     double cone_half_angle_rad;   // the Sun's disk widened by the face's lobe
     double area_m2;
+    Eigen::Vector3d centre_part;  // bounding sphere of the group's triangles, part frame [m]
+    double radius_m;
   };
   std::vector<MirrorPlane> mirror_planes_;
   std::vector<GlintFaceGroup> glint_groups_;  // flat glossy faces: secondary sources seen in mirrors

@@ -23,6 +23,7 @@ MaterialLibrary test_library() {
   lib.add(Material::lambert("lambert50", 0.5));
   lib.add(Material::lambert("lambert80", 0.8));
   lib.add(Material::ashikhmin_shirley("mirror", 0.0, 1.0, 1e4, 1e4));
+  lib.add(Material::ashikhmin_shirley("tape", 0.0, 1.0, 1000, 1000));  // the aluminium tape's lobe
   return lib;
 }
 
@@ -297,4 +298,49 @@ TEST_CASE("mirror-lit Lambertian face: the Sun's image in a mirror lights it as 
   const double ref1 = 0.8 / M_PI * obs.x() * sun.x() * (1 - std::tan(b));
   CHECK(direct->render(pose_model(corner), {sun, obs, std::nullopt}, 0, nullptr).bands[0].intensity_m2 ==
         Approx(ref1).epsilon(0.005));
+}
+
+// Sun → a small, distant mirror → a Lambertian floor → observer: the mirror A (0.5 m square,
+// lobe exponent 1000, the aluminium tape's) hangs 10 m above the floor B (10 m square, z = 0,
+// ρ = 0.8), turned so it sends the Sun (20° below B's horizon: B itself is unlit, and the
+// sunlight passes outside B's edge) straight down at incidence 35°. All of the reflected
+// power R(35°) · A_A · cos 35° lands on B, which shows it to an observer 50° off the vertical
+// (who sees A's absorbing back, not in front of the lit patch), so with two interactions
+//   I = ρ/π · o_z · R(35°) · A_A · cos 35°.
+// From the floor the mirror's bounding sphere fills a 2° cap inside the Sun image's 11° cone:
+// the guided directions come from that cap (mirror_guides.hpp), whose density must be right.
+TEST_CASE("a distant small mirror lights a floor as the closed form says", "[render][mirror]") {
+  auto lib = test_library();
+  Model scene;
+  scene.name = "mirror_over_floor";
+  scene.materials = {"lambert80", "tape"};
+  Part part;
+  part.name = "floor_and_mirror";
+  part.closed = false;
+  add_quad(part, {-5, -5, 0}, {5, -5, 0}, {5, 5, 0}, {-5, 5, 0}, 0);
+  const double e = 20.0 * M_PI / 180;
+  const Eigen::Vector3d sun(std::cos(e), 0, -std::sin(e)), down(0, 0, -1);
+  const Eigen::Vector3d n = (sun + down).normalized(), e1(0, 1, 0), e2 = n.cross(e1);
+  const Eigen::Vector3d c(0, 0, 10), u1 = 0.25 * e1, u2 = 0.25 * e2;
+  const auto f = [](const Eigen::Vector3d& v) { return v.cast<float>().eval(); };
+  add_quad(part, f(c - u1 - u2), f(c + u1 - u2), f(c + u1 + u2), f(c - u1 + u2), 1);  // normal e1 × e2 = n
+  scene.parts.push_back(std::move(part));
+  const double cos_i = n.dot(sun);
+  REQUIRE(cos_i == Approx(std::cos(35.0 * M_PI / 180)));
+  const Eigen::Vector3d obs(0, std::sin(50.0 * M_PI / 180), std::cos(50.0 * M_PI / 180));
+  const AshikhminShirley brdf(Spectrum(0.0f), Spectrum(1.0f), 1000, 1000);
+  const double ref = 0.8 / M_PI * obs.z() * mirror_albedo(brdf, std::acos(cos_i), 1000) * 0.25 * cos_i;
+  // the mean of 4 seeds, with its σ from theirs (over 30 seeds at spp 64: mean error +0.08%,
+  // rms z 0.90)
+  double sum = 0.0, var = 0.0;
+  for (int seed = 1; seed <= 4; ++seed) {
+    auto st = settings(128, 128, 2);
+    st.seed = static_cast<std::uint64_t>(seed);
+    const RenderResult r = make_path_tracer(scene, lib, st)->render(pose_model(scene), {sun, obs, std::nullopt}, 0, nullptr);
+    sum += r.bands[0].intensity_m2, var += std::pow(r.bands[0].sigma_m2, 2);
+  }
+  const double got = sum / 4, sigma = std::sqrt(var) / 4;
+  INFO("I=" << got << " ref=" << ref << " sigma=" << sigma << " rel err=" << (got - ref) / ref);
+  CHECK(std::abs(got - ref) <= 4 * sigma);
+  CHECK(sigma <= 0.005 * ref);
 }

@@ -1,0 +1,58 @@
+#pragma once
+// The Sun's images in lit near-mirror faces, as directions a path's continuation aims at.
+//
+// A flat near-mirror face (cover glass, aluminium tape) lit by the Sun sends it on along one
+// direction, so from anywhere the rays that meet the face and go on to the Sun lie in one
+// cone of directions: the Sun's disk widened by the face's lobe (11° wide for the aluminium
+// tape). Aiming uniformly into that cone finds Sun → mirror → here paths on purpose, but from
+// a point that sees the face small (the boom, up to 14 m from the sail base) most of the cone
+// misses the face, and the few directions that meet it carry the whole light: the boom →
+// sail-base → Sun paths held 53–82% of the second moment of bench_variance `random 2, 3, 6`.
+// So per vertex each image is aimed at through the smaller of two caps, its cone or the cap
+// the face's bounding sphere fills as seen from there, keeping only directions inside both;
+// an image whose cone misses the sphere is not aimed at from there at all. The density is the
+// smaller cap's uniform one on the intersection, a function of the point and the direction
+// only, so the mixture with BRDF sampling stays unbiased (a drawn direction outside the other
+// cap is a failed sample, which one-sample MIS allows).
+#include <array>
+
+#include "renderer/sampling/cone_sampler.hpp"
+
+namespace glint::render {
+
+/// One lit near-mirror face group this epoch (body frame).
+struct MirrorImage {
+  ConeSampler cone;    ///< directions the face sends on to the Sun
+  Vec3 centre;         ///< bounding sphere of the face group [m]
+  double radius = 0.0; ///< [m]
+};
+
+/// The images worth aiming at from one point, with the caps to draw from.
+class VertexMirrors {
+ public:
+  static constexpr int kMax = 4;
+
+  VertexMirrors() = default;
+  /// From point x, of the first n images (n ≤ kMax).
+  VertexMirrors(const MirrorImage* images, int n, const Vec3& x);
+
+  int size() const { return n_; }
+  /// A direction toward image (u0 · size()), uniform in its smaller cap; false if it falls
+  /// outside the other one.
+  bool sample(double u0, double u1, double u2, Vec3& wi) const;
+  /// Solid-angle density of sample() at wi (the mean over images of each one's density).
+  double pdf(const Vec3& wi) const;
+
+ private:
+  struct Cap {
+    Vec3 axis;         // the cap drawn from
+    double cos_max;
+    Vec3 other_axis;   // the cap a direction must also lie in
+    double other_cos;  // −2: no constraint (the point is inside the bounding sphere)
+    double pdf;        // uniform density of the drawn cap
+  };
+  std::array<Cap, kMax> caps_{};
+  int n_ = 0;
+};
+
+}  // namespace glint::render
