@@ -37,6 +37,14 @@ constexpr int kChunk = 64;      // samples per parallel task of an area pass
 // the average is most of a wrinkled path's cost.)
 constexpr int kWrinkleNormals = 8, kWrinkleLatticeGen = 5;
 constexpr std::uint32_t kWrinklePair = 2000;  // sample dimension pair (plus the depth)
+// Russian roulette decides on the vertex after this depth (0 = the first surface), i.e. from
+// the fifth vertex on: never at the default max_depth 4. Survival ∝ the path's throughput is
+// wrong for a spacecraft, whose dark surfaces (graphite, ρ = 0.07) see bright glints: two
+// graphite bounces left β ≈ 10⁻³, the one path in a thousand that survived carried β = 1 to
+// an MLI glint, and such paths were most of the variance of bench_variance `random 2, 3, 6`
+// (roulette from the third vertex: 3.5%, 23%, 0.70% true error at 16 spp over 96 seeds;
+// from the fifth: 1.05%, 2.2%, 0.38%, at the same render time within the noise).
+constexpr int kRouletteFromDepth = 3;
 // Facet importance (ProjectedArea::set_importance): every triangle keeps at least this share
 // of the part's mean guessed radiance, so shadowed or interreflection-lit facets keep samples
 // (half the samples by area; 0.25 was measured worse where interreflections carry a third of
@@ -531,9 +539,9 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     // The continuation: BRDF sampling, which finds the Sun by chance, or (a share
     // kMirrorGuideShare when a near-mirror face is lit) a direction toward the Sun's image in
     // that face, so Sun → mirror → here paths are found on purpose.
-    // ur.x picks the lobe, ur.y plays Russian roulette (after depth 0 only): skip it if unused
+    // ur.x picks the lobe, ur.y plays Russian roulette (kRouletteFromDepth on): skip it if unused
     const Sample2 ub = ps.get2d(base + 1);
-    const Sample2 ur = (depth >= 1 || it.lobe_sample) ? ps.get2d(base + 2) : Sample2{0.0, 0.0};
+    const Sample2 ur = (depth >= kRouletteFromDepth || it.lobe_sample) ? ps.get2d(base + 2) : Sample2{0.0, 0.0};
     std::optional<Vec3> wi_l;
     const auto sh = ctx.shares(it.mirrors);
     const Sample2 um = sh.cones + sh.glints > 0.0 ? ps.get2d(base + 2000) : Sample2{1.0, 0.0};
@@ -583,7 +591,7 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
         L += beta * static_cast<float>(ctx.sun_radiance * power_heuristic(prev_pdf, ctx.sun.pdf));
       break;
     }
-    if (depth >= 1) {  // Russian roulette from the third vertex on
+    if (depth >= kRouletteFromDepth) {  // Russian roulette from the fifth vertex on
       const float q = std::min(0.95f, beta.max_value());
       if (ur.y >= q) break;
       beta *= 1.0f / q;

@@ -3,7 +3,7 @@
 // the observer (projected_area.hpp, each part a stratum), next-event estimation to
 // the Sun as a finite disk (angular radius 0.2666°) combined with BRDF sampling by multiple
 // importance sampling (power heuristic), optional Earthshine by next-event estimation only,
-// Russian roulette after the second bounce, max_depth surface interactions.
+// Russian roulette from the fifth vertex on, max_depth surface interactions.
 //
 // Structure (pbrt-v4's): render() fits the camera, sets up the epoch's lights and runs area
 // passes (render_area_pass, parallel chunks reduced in a fixed order); li()/li_from_hit() is
