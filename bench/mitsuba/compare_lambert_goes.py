@@ -95,8 +95,9 @@ def mitsuba_view(scene_dir, meta, view, seeds, ref_seeds, ref_spp, judged_spp):
                 ts += t
             err = math.sqrt(max(0.0, e2 / seeds - ref_rel_se ** 2))
             ms = 1e3 * ts / seeds
+            # an error not above twice the reference's own noise is not measured: left out of "best"
             runs.append({"sampler": sampler, "spp": spp, "true_rel_err": err, "ms": ms,
-                         "time_to_1pct_ms": ms * (err / 0.01) ** 2})
+                         "time_to_1pct_ms": ms * (err / 0.01) ** 2 if e2 / seeds > 4 * ref_rel_se ** 2 else float("inf")})
     return {"reference_m2": ref, "reference_rel_se": ref_rel_se, "runs": runs}
 
 
@@ -115,6 +116,7 @@ def main():
     ap.add_argument("--out", help="write both sides' figures to this JSON file")
     a = ap.parse_args()
     mi.set_variant("scalar_rgb")
+    mi.set_log_level(mi.LogLevel.Error)  # (the samplers warn of every rounded sample count)
     dr.set_thread_count(a.threads)
     exe = os.path.join(a.build, "bench", "bench_lambert_goes")
     scene_dir = tempfile.mkdtemp(prefix="glint_mitsuba_")
@@ -141,8 +143,9 @@ def main():
         gb = min(g["runs"], key=lambda r: r["time_to_1pct_ms"])
         mb = min(m["runs"], key=lambda r: r["time_to_1pct_ms"])
         diff = 100 * (g["reference_m2"] / m["reference_m2"] - 1)
+        ratio = gb['time_to_1pct_ms'] / mb['time_to_1pct_ms'] if mb['time_to_1pct_ms'] > 0 else float("nan")
         print(f"{i:>4} {view['phase_deg']:6.1f} | {g['reference_m2']:11.5g} {m['reference_m2']:13.5g} {diff:7.3f} | "
-              f"{gb['time_to_1pct_ms']:17.3f} {mb['time_to_1pct_ms']:19.3f} {gb['time_to_1pct_ms'] / mb['time_to_1pct_ms']:6.3f}"
+              f"{gb['time_to_1pct_ms']:17.3f} {mb['time_to_1pct_ms']:19.3f} {ratio:6.3f}"
               f"  ({mb['sampler']} spp {mb['spp']}; glint spp {gb['spp']})", flush=True)
         for r in m["runs"]:
             print(f"       mitsuba {r['sampler']:>11} spp {r['spp']:>4}: err {100 * r['true_rel_err']:.3f}% "
