@@ -7,7 +7,8 @@ namespace glint::render {
 
 std::vector<GlintFaceGroup> glint_face_groups(const std::vector<PartTriangles>& triangles,
                                               const std::vector<std::vector<int>>& material_of,
-                                              const std::vector<bool>& glossy, const std::vector<double>& specular) {
+                                              const std::vector<bool>& glossy, const std::vector<double>& specular,
+                                              const std::vector<double>& sigma) {
   std::vector<GlintFaceGroup> groups;
   for (size_t p = 0; p < triangles.size(); ++p) {
     const PartTriangles& pt = triangles[p];
@@ -20,9 +21,10 @@ std::vector<GlintFaceGroup> glint_face_groups(const std::vector<PartTriangles>& 
                std::abs(x.normal_part.dot(pt.p0[i].cast<double>() - x.p0[0])) < 1e-4;  // the same plane
       });
       if (g == groups.end()) {
-        groups.push_back({static_cast<int>(p), n, {}, {}, {}, 0.0, 0.0});
+        groups.push_back({static_cast<int>(p), n, {}, {}, {}, 0.0, 0.0, 0.0});
         g = groups.end() - 1;
       }
+      g->lobe_sigma_rad = std::max(g->lobe_sigma_rad, sigma[static_cast<size_t>(m)]);
       g->p0.push_back(pt.p0[i].cast<double>());
       g->e1.push_back(pt.e1[i].cast<double>());
       g->e2.push_back(pt.e2[i].cast<double>());
@@ -52,14 +54,22 @@ void EpochGlintFaces::select(const std::vector<GlintFaceGroup>& groups, const Po
     f.n = lit[i].n;
     f.p0.clear(), f.e1.clear(), f.e2.clear(), f.cdf.clear();
     double acc = 0.0;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (size_t t = 0; t < gr.p0.size(); ++t) {
       f.p0.push_back(tf * gr.p0[t]);
       f.e1.push_back(tf.linear() * gr.e1[t]);
       f.e2.push_back(tf.linear() * gr.e2[t]);
-      acc += 0.5 * f.e1.back().cross(f.e2.back()).norm();
+      const double a = 0.5 * f.e1.back().cross(f.e2.back()).norm();
+      acc += a;
+      centre += a * (f.p0.back() + (f.e1.back() + f.e2.back()) / 3.0);
       f.cdf.push_back(acc);
     }
     f.area_m2 = acc;
+    f.centre = acc > 0.0 ? Eigen::Vector3d(centre / acc) : f.p0[0];
+    const double c = sun_dir.dot(f.n);
+    f.mirror_dir = 2.0 * c * f.n - sun_dir;
+    f.lit = gr.specular_albedo * c;
+    f.sigma = gr.lobe_sigma_rad;
   }
 }
 
@@ -103,6 +113,29 @@ double EpochGlintFaces::pdf(const Eigen::Vector3d& x, const Eigen::Vector3d& wi)
     }
   }
   return sum / n_;
+}
+
+}  // namespace glint::render
+
+namespace glint::render {
+
+double EpochGlintFaces::irradiance_guess(const Eigen::Vector3d& x, const Eigen::Vector3d& n) const {
+  double e = 0.0;
+  for (int k = 0; k < n_; ++k) {
+    const Face& f = faces_[static_cast<size_t>(k)];
+    if (!(f.sigma > 0.0)) continue;
+    const Eigen::Vector3d v = f.centre - x;  // toward the face
+    const double d2 = v.squaredNorm();
+    if (!(d2 > 0.0)) continue;
+    const Eigen::Vector3d w = v / std::sqrt(d2);
+    const double cos_x = n.dot(w), cos_o = -f.n.dot(w);  // x must face the face, and be in front of it
+    if (cos_x <= 0.0 || cos_o <= 0.0) continue;
+    const double theta = std::acos(std::clamp(-w.dot(f.mirror_dir), -1.0, 1.0));
+    const double s2 = f.sigma * f.sigma;
+    const double g = std::exp(-0.5 * theta * theta / s2) / (2.0 * M_PI * s2);  // lobe density [1/sr]
+    e += f.lit * cos_x * std::min(1.0, g * f.area_m2 * cos_o / d2);
+  }
+  return e;
 }
 
 }  // namespace glint::render

@@ -16,6 +16,12 @@
 // over 96 seeds). sample() draws a direction toward a uniform point on one of them (face
 // chosen uniformly, triangle by area) and pdf() is the solid-angle density of that draw for
 // any direction, so a mixture with BRDF sampling stays unbiased.
+//
+// irradiance_guess() is a rough forecast of the glints' light on a surface (a Gaussian lobe of
+// the reflected direction's spread about the Sun's mirror direction, no occlusion), for the
+// path tracer's first-pass budget: a part lit only by a glint (the trim tab's graphite back,
+// under the bus's MLI) otherwise looked dark and got a few hundred samples for a third of the
+// light.
 #include <array>
 #include <vector>
 
@@ -33,6 +39,7 @@ struct GlintFaceGroup {
   std::vector<Eigen::Vector3d> p0, e1, e2; ///< triangles, part frame [m]
   double area_m2 = 0.0;
   double specular_albedo = 0.0;            ///< max R_s over bands: the group's glint strength
+  double lobe_sigma_rad = 0.0;             ///< spread of its glint's direction per axis (its widest material's)
 };
 
 /// The epoch's selected faces, posed in the body frame.
@@ -49,6 +56,10 @@ class EpochGlintFaces {
   bool sample(const Eigen::Vector3d& x, double u0, double u1, double u2, Eigen::Vector3d& wi) const;
   /// Solid-angle density of sample() at direction wi from x (0 where no selected face lies).
   double pdf(const Eigen::Vector3d& x, const Eigen::Vector3d& wi) const;
+  /// A guess of the faces' glint irradiance at point x of normal n (unit solar irradiance):
+  /// per face R_s · cos θ_sun · cos θ_x · min(1, G(θ) Ω), G the lobe's solid-angle density at
+  /// the angle θ between the direction to x and the mirror direction, Ω the face's solid angle.
+  double irradiance_guess(const Eigen::Vector3d& x, const Eigen::Vector3d& n) const;
 
  private:
   struct Face {
@@ -56,6 +67,9 @@ class EpochGlintFaces {
     std::vector<Eigen::Vector3d> p0, e1, e2;  // body frame
     std::vector<double> cdf;                  // cumulative triangle area [m²]
     double area_m2 = 0.0;
+    Eigen::Vector3d centre, mirror_dir;       // area-weighted centre; the Sun's direction reflected about n
+    double lit = 0.0;                         // R_s · cos θ_sun
+    double sigma = 0.0;                       // the glint direction's spread per axis [rad]
   };
   std::array<Face, kMax> faces_;
   int n_ = 0;
@@ -63,10 +77,12 @@ class EpochGlintFaces {
 
 /// The flat face groups of glossy, non-mirror materials (Ashikhmin–Shirley with R_s > 0 and a
 /// lobe below the mirrors' or wrinkled): `material_of[part][i]` is the material of triangle i
-/// of `triangles[part]`, `glossy[material]` says which materials qualify and `specular[material]`
-/// gives their max R_s. Curved parts give many small groups, which select() rarely keeps.
+/// of `triangles[part]`, `glossy[material]` says which materials qualify, `specular[material]`
+/// gives their max R_s and `sigma[material]` their glint direction's spread [rad] (a group takes
+/// the widest). Curved parts give many small groups, which select() rarely keeps.
 std::vector<GlintFaceGroup> glint_face_groups(const std::vector<PartTriangles>& triangles,
                                               const std::vector<std::vector<int>>& material_of,
-                                              const std::vector<bool>& glossy, const std::vector<double>& specular);
+                                              const std::vector<bool>& glossy, const std::vector<double>& specular,
+                                              const std::vector<double>& sigma);
 
 }  // namespace glint::render

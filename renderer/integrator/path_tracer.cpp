@@ -306,16 +306,19 @@ void PathTracer::collect_glint_faces() {
   // Glossy, non-mirror Ashikhmin–Shirley faces (MLI, Kapton, bare aluminium): their glints
   // light the rest of the object (glint_faces.hpp).
   std::vector<bool> glossy;
-  std::vector<double> specular;
+  std::vector<double> specular, sigma;
   for (const MaterialInstance& m : materials_) {
     glossy.push_back(!m.mirror && m.lobe_exponent > 0.0 && m.specular_albedo > 0.0);
     specular.push_back(m.specular_albedo);
+    // the reflected direction's spread per axis: 2 √(1/N + σ_s²) (lobe and wrinkle slopes)
+    const double rms = m.roughness ? m.roughness->rms_slope : 0.0;
+    sigma.push_back(m.lobe_exponent > 0.0 ? 2.0 * std::sqrt(1.0 / m.lobe_exponent + rms * rms) : 0.0);
   }
   std::vector<std::vector<int>> material_of(triangles_.size());
   for (size_t p = 0; p < triangles_.size(); ++p)
     for (unsigned prim : triangles_[p].prim)
       material_of[p].push_back(static_cast<int>(scene_.parts()[p].triangles[prim].material));
-  glint_groups_ = glint_face_groups(triangles_, material_of, glossy, specular);
+  glint_groups_ = glint_face_groups(triangles_, material_of, glossy, specular, sigma);
 }
 
 bool PathTracer::interaction(const EpochContext& ctx, const Hit& h, const Vec3& org, const Vec3& dir,
@@ -721,8 +724,23 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
       const unsigned prim = pt.prim[i];
       const TriangleInfo& tri = part.triangles[prim];
       const Vec3 ng = rot * tri.normal_part.cast<double>();
-      if (ng.dot(obs_dir) <= 0.0 || ng.dot(sun_dir) <= -sin_sun) continue;
+      if (ng.dot(obs_dir) <= 0.0) continue;
       const MaterialInstance& mat = materials_[tri.material];
+      // the glints' light on it (its smooth term at normal incidence, times their guessed
+      // irradiance), lit by the Sun or not
+      double glint_guess = 0.0;
+      if (ctx.glints.size() > 0) {
+        const Vec3 c = posed.body_from_part(p) * (pt.p0[i] + (pt.e1[i] + pt.e2[i]) / 3.0f).cast<double>();
+        const double e = ctx.glints.irradiance_guess(c, ng);
+        if (e > 0.0) {
+          const Spectrum f = mat.bxdf->f_smooth(ShadingFrame::from_normal(ng).to_local(obs_dir), Vec3(0, 0, 1));
+          for (int b = 0; b < n_bands_; ++b) glint_guess = std::max(glint_guess, static_cast<double>(f[b]) * e);
+        }
+      }
+      if (ng.dot(sun_dir) <= -sin_sun) {
+        l_hat[static_cast<size_t>(p)][i] = glint_guess;
+        continue;
+      }
       const bool wrinkled = mat.roughness && mat.roughness->rms_slope > 0.0 && wrinkle_mode_ == WrinkleMode::statistical;
       auto value = [&](const Vec3& n_part) {
         Guess g;
@@ -773,6 +791,7 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
           cv_i[static_cast<size_t>(k)] = g.smooth;
         }
       }
+      l_hat_i += glint_guess;
       bool smooth = false;
       for (const Spectrum& s : cv_i)
         for (int b = 0; b < n_bands_; ++b) smooth = smooth || s[b] > 0.0f;

@@ -47,7 +47,7 @@ struct Fixture {
   Fixture() {
     const auto tris = part_triangles(model);
     std::vector<std::vector<int>> material_of{std::vector<int>(tris[0].prim.size(), 0)};
-    groups = glint_face_groups(tris, material_of, {true}, {0.6});
+    groups = glint_face_groups(tris, material_of, {true}, {0.6}, {0.19});
   }
 };
 
@@ -103,4 +103,27 @@ TEST_CASE("glint faces: pdf is the density of sample(): E[1/pdf] equals the face
   // a direction that meets neither face has density 0
   CHECK(g.pdf(Vector3d(0.3, 0.2, 1.5), Vector3d(0, 0, 1)) == 0.0);
   CHECK(g.pdf(Vector3d(0.3, 0.2, 1.5), Vector3d(-1, 0, -1).normalized()) == 0.0);
+}
+
+// The first-pass budget's forecast of glint light (irradiance_guess): only a guess, but it must
+// point the right way: light where the face's mirror direction goes, none behind the face or on
+// a surface turned away, fading off the mirror direction, and at most the whole lobe's
+// R_s cos θ_sun cos θ_x.
+TEST_CASE("glint faces: the glint irradiance guess follows the mirror direction", "[render][glint]") {
+  Fixture f;
+  EpochGlintFaces g;
+  const Vector3d sun = Vector3d(-0.6, 0, 0.8).normalized();
+  g.select(f.groups, f.posed, sun);
+  const Vector3d c(0.5, 0.5, 0), m(0.6, 0, 0.8);  // the +z square's centre and mirror direction
+  const Vector3d x = c + 3.0 * m;                 // (2.3, 0.5, 2.4): behind the x = 2 square
+  const double on_axis = g.irradiance_guess(x, -m);
+  CHECK(on_axis > 0.0);
+  CHECK(g.irradiance_guess(x, m) == 0.0);                                   // turned away
+  CHECK(g.irradiance_guess(Vector3d(3, 0.5, -3), Vector3d(-1, 0, 1).normalized()) == 0.0);  // behind both faces
+  CHECK(g.irradiance_guess(Vector3d(0.5, 0.5, -3), Vector3d(0, 0, 1)) > 0.0);  // below the +z face, in the x = 2 face's glint
+  const Vector3d off = c + 3.0 * Vector3d(0.0, 0.6, 0.8);                   // 3 m away, 49° off the mirror direction
+  CHECK(g.irradiance_guess(off, (c - off).normalized()) < 1e-3 * on_axis);
+  // close to the face the whole lobe lands: R_s cos θ_sun cos θ_x = 0.6 · 0.8 · 1
+  CHECK(g.irradiance_guess(c + 0.05 * m, -m) == Approx(0.6 * 0.8).epsilon(1e-9));
+  CHECK(on_axis < 0.6 * 0.8);
 }
