@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_flags.hpp"
 #include "renderer/integrator/camera.hpp"
 #include "renderer/integrator/path_tracer.hpp"
 #include "renderer/model/articulation.hpp"
@@ -172,7 +173,7 @@ int do_glint(int seeds, int ref_seeds, int resolution, int depth, const std::set
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   // no command: the Glint side with its defaults (so `glint.sh bench` runs it like any bench)
   const bool named = argc >= 2 && argv[1][0] != '-';
   const std::string cmd = named ? argv[1] : "glint";
@@ -194,24 +195,24 @@ int main(int argc, char** argv) {
   for (int i = i0; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string("0"); };
-    if (a == "--seeds") seeds = std::stoi(next());
-    else if (a == "--ref-seeds") ref_seeds = std::stoi(next());
-    else if (a == "--threads") threads = std::stoi(next());
-    else if (a == "--resolution") resolution = std::stoi(next());
-    else if (a == "--depth") depth = std::stoi(next());
+    if (a == "--seeds") seeds = glint::bench::int_flag(a, next());
+    else if (a == "--ref-seeds") ref_seeds = glint::bench::int_flag(a, next());
+    else if (a == "--threads") threads = glint::bench::int_flag(a, next());
+    else if (a == "--resolution") resolution = glint::bench::int_flag(a, next());
+    else if (a == "--depth") depth = glint::bench::int_flag(a, next());
     else if (a == "--views") {
       std::stringstream ss(next());
-      for (std::string t; std::getline(ss, t, ',');) only_views.insert(static_cast<size_t>(std::stoul(t)));
+      for (std::string t; std::getline(ss, t, ',');) only_views.insert(static_cast<size_t>(glint::bench::int_flag(a, t)));
     }
     else if (a == "--spp") {
       spps.clear();
       std::stringstream ss(next());
-      for (std::string t; std::getline(ss, t, ',');) spps.push_back(std::stoi(t));
+      for (std::string t; std::getline(ss, t, ',');) spps.push_back(glint::bench::int_flag(a, t));
     } else if (a == "--targets") {
       std::stringstream ss(next());
-      for (std::string t; std::getline(ss, t, ',');) targets.push_back(std::stod(t));
+      for (std::string t; std::getline(ss, t, ',');) targets.push_back(glint::bench::real_flag(a, t));
     } else if (a == "--pilot") {
-      pilot = std::stoi(next());
+      pilot = glint::bench::int_flag(a, next());
     } else {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
       return 2;
@@ -225,4 +226,8 @@ int main(int argc, char** argv) {
   if (cmd == "glint") return do_glint(seeds, ref_seeds, resolution, depth, only_views, judged);
   std::fprintf(stderr, "unknown command %s\n", cmd.c_str());
   return 2;
+}
+
+int main(int argc, char** argv) {
+  return glint::bench::guarded_main(argv[0], [&] { return run(argc, argv); });
 }

@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bench_flags.hpp"
 #include "dynamics/core/progress.hpp"
 #include "renderer/photometry/band.hpp"
 #include "renderer/photometry/magnitude.hpp"
@@ -55,7 +56,7 @@ server::LightCurveRow row(std::uint64_t i, const render::Band& v, const render::
 }
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   namespace fs = std::filesystem;
   const std::string dir = argc > 1 ? argv[1] : (fs::temp_directory_path() / "glint_bench_output").string();
   auto bands = render::load_bands(GLINT_ASSETS_DIR);
@@ -132,4 +133,8 @@ int main(int argc, char** argv) {
   }
   if (argc <= 1) fs::remove_all(dir);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return glint::bench::guarded_main(argv[0], [&] { return run(argc, argv); });
 }

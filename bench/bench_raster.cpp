@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_flags.hpp"
 #include "renderer/film/image_io.hpp"
 #include "renderer/integrator/make_render_engine.hpp"
 #include "renderer/model/articulation.hpp"
@@ -49,8 +50,8 @@ double epochs_per_s(const RenderEngine& e, const Pose& pose, const std::vector<V
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  const int n = argc > 1 ? std::atoi(argv[1]) : 24;
+static int run(int argc, char** argv) {
+  const int n = argc > 1 ? glint::bench::int_flag("count", argv[1]) : 24;
   const MaterialLibrary lib = MaterialLibrary::load_directory(std::string(GLINT_ASSETS_DIR) + "/materials");
   std::printf("%-10s %22s %28s\n", "model", "raster 256² epochs/s", "pathtrace 1% noise epochs/s");
   for (const char* name : {"goes8", "boxwing", "builtin:sphere"}) {
@@ -84,4 +85,8 @@ int main(int argc, char** argv) {
   std::sort(t.begin(), t.end());
   std::printf("debug view (GOES 8 overlay, 512 px, warm context): %.1f ms\n", 1e3 * t[1]);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return glint::bench::guarded_main(argv[0], [&] { return run(argc, argv); });
 }

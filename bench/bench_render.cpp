@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_flags.hpp"
 #include "renderer/integrator/path_tracer.hpp"
 #include "renderer/model/articulation.hpp"
 #include "renderer/sampling/hash.hpp"
@@ -77,9 +78,9 @@ ViewGeometry phase_view(double phase_deg) {
 }
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   const std::string name = argc > 1 ? argv[1] : "goes8";
-  const int threads = argc > 2 ? std::atoi(argv[2]) : 2;
+  const int threads = argc > 2 ? glint::bench::int_flag("threads", argv[2]) : 2;
   tbb::global_control gc(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
   const auto t_load = Clock::now();
   Model model;
@@ -180,4 +181,8 @@ int main(int argc, char** argv) {
   getrusage(RUSAGE_SELF, &ru);
   std::printf("peak resident memory: %.1f MB\n", ru.ru_maxrss / 1024.0);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return glint::bench::guarded_main(argv[0], [&] { return run(argc, argv); });
 }

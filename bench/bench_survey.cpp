@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bench_flags.hpp"
 #include "server/analysis/analyze_curve.hpp"
 #include "server/survey/run_survey.hpp"
 
@@ -77,10 +78,10 @@ double median3(std::vector<double> v) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   std::vector<analysis::TimeSeries> curves;
-  const int n_curves = std::getenv("BENCH_CURVES") ? std::atoi(std::getenv("BENCH_CURVES")) : 400;
-  const int repeats = std::getenv("BENCH_REPEATS") ? std::atoi(std::getenv("BENCH_REPEATS")) : 3;
+  const int n_curves = std::getenv("BENCH_CURVES") ? glint::bench::int_flag("BENCH_CURVES", std::getenv("BENCH_CURVES")) : 400;
+  const int repeats = std::getenv("BENCH_REPEATS") ? glint::bench::int_flag("BENCH_REPEATS", std::getenv("BENCH_REPEATS")) : 3;
   for (int k = 0; k < n_curves; ++k) curves.push_back(synthetic_curve(k));
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<double> serial, parallel, cpu;
@@ -98,7 +99,7 @@ int main(int argc, char** argv) {
     server::SurveyRunOptions o;
     o.out_dir = argv[2];
     o.assets_dir = GLINT_ASSETS_DIR;
-    o.threads = argc >= 4 ? std::atoi(argv[3]) : 0;
+    o.threads = argc >= 4 ? glint::bench::int_flag("threads", argv[3]) : 0;
     o.progress = Progress::Mode::lines;
     std::filesystem::remove_all(o.out_dir);
     const server::SurveyRunReport r = server::run_survey(spec, o);
@@ -110,4 +111,8 @@ int main(int argc, char** argv) {
                 r.setup_s, r.render_s, r.analysis_s, r.io_s, ru.ru_maxrss / 1024.0);
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return glint::bench::guarded_main(argv[0], [&] { return run(argc, argv); });
 }

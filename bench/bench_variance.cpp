@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_flags.hpp"
 #include "renderer/model/articulation.hpp"
 #include "renderer/integrator/path_tracer.hpp"
 #include "renderer/sampling/hash.hpp"
@@ -186,7 +187,7 @@ double quantile(std::vector<double> v, double q) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   std::string cache_path = "variance_reference.tsv", only, force_materials;
   int seeds = 24, ref_seeds = 8, threads = 2, n_random = 12;
   bool csv = false;
@@ -198,16 +199,16 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
     if (a == "--cache") cache_path = next();
-    else if (a == "--seeds") seeds = std::stoi(next());
-    else if (a == "--ref-seeds") ref_seeds = std::stoi(next());
-    else if (a == "--threads") threads = std::stoi(next());
+    else if (a == "--seeds") seeds = glint::bench::int_flag(a, next());
+    else if (a == "--ref-seeds") ref_seeds = glint::bench::int_flag(a, next());
+    else if (a == "--threads") threads = glint::bench::int_flag(a, next());
     else if (a == "--only") only = next();
-    else if (a == "--random") n_random = std::stoi(next());
+    else if (a == "--random") n_random = glint::bench::int_flag(a, next());
     else if (a == "--materials") force_materials = next();  // real | smooth | lambert for every geometry
-    else if (a == "--depth") depth = std::stoi(next());
+    else if (a == "--depth") depth = glint::bench::int_flag(a, next());
     else if (a == "--quick") seeds = 12, ref_seeds = 6, n_random = 6;
     else if (a == "--csv") csv = true;
-    else if (a == "--pilot") pilot_spp = std::stoi(next());  // the adaptive mode's first pass (spp)
+    else if (a == "--pilot") pilot_spp = glint::bench::int_flag(a, next());  // the adaptive mode's first pass (spp)
     else if (a == "--modes") which_modes = next();  // fixed | adaptive | both
     else if (a == "--only-material") g_only_material = next();
     else if (a == "--geometry") custom.push_back(next());  // MODEL:sx,sy,sz:ox,oy,oz (body frame), named "custom N"
@@ -377,4 +378,8 @@ int main(int argc, char** argv) {
                   quantile(goes_t1_cpu, 0.5), quantile(goes_t1_cpu, 0.9), quantile(lambert_t1_cpu, 0.5));
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return glint::bench::guarded_main(argv[0], [&] { return run(argc, argv); });
 }
