@@ -115,10 +115,6 @@ double EpochGlintFaces::pdf(const Eigen::Vector3d& x, const Eigen::Vector3d& wi)
   return sum / n_;
 }
 
-}  // namespace glint::render
-
-namespace glint::render {
-
 double EpochGlintFaces::irradiance_guess(const Eigen::Vector3d& x, const Eigen::Vector3d& n) const {
   double e = 0.0;
   for (int k = 0; k < n_; ++k) {
@@ -132,7 +128,7 @@ double EpochGlintFaces::irradiance_guess(const Eigen::Vector3d& x, const Eigen::
     if (cos_x <= 0.0 || cos_o <= 0.0) continue;
     const double theta = std::acos(std::clamp(-w.dot(f.mirror_dir), -1.0, 1.0));
     const double s2 = f.sigma * f.sigma;
-    const double g = std::exp(-0.5 * theta * theta / s2) / (2.0 * M_PI * s2);  // lobe density [1/sr]
+    const double g = std::exp(-0.5 * theta * theta / s2) / (2.0 * kPi * s2);  // lobe density [1/sr]
     e += f.lit * cos_x * std::min(1.0, g * f.area_m2 * cos_o / d2);
   }
   return e;

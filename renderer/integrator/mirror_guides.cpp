@@ -23,7 +23,7 @@ VertexMirrors::VertexMirrors(const MirrorImage* images, int n, const Vec3& x) {
     const double sin_k = std::sqrt(std::max(0.0, 1.0 - cos_k * cos_k));
     if (a.dot(axis_b) < cos_b * cos_k - sin_b * sin_k) continue;
     if (cos_b > cos_k)  // the face looks smaller than the cone: draw toward the face
-      caps_[static_cast<size_t>(n_++)] = {axis_b, cos_b, a, cos_k, 1.0 / (2.0 * kPi * (1.0 - cos_b))};
+      caps_[static_cast<size_t>(n_++)] = {axis_b, cos_b, a, cos_k, ConeSampler::uniform_pdf(cos_b)};
     else
       caps_[static_cast<size_t>(n_++)] = {a, cos_k, axis_b, cos_b, m.cone.pdf};
   }

@@ -540,8 +540,8 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     if (ctx.earth) L += sample_ld_earth(ctx, it, beta, ps.get2d(base + 1000), rays);
 
     // The continuation: BRDF sampling, which finds the Sun by chance, or (a share
-    // kMirrorGuideShare when a near-mirror face is lit) a direction toward the Sun's image in
-    // that face, so Sun → mirror → here paths are found on purpose.
+    // kMirrorGuideShare when a lit near-mirror face can be aimed at from here) a direction
+    // toward the Sun's image in that face, so Sun → mirror → here paths are found on purpose.
     // ur.x picks the lobe, ur.y plays Russian roulette (kRouletteFromDepth on): skip it if unused
     const Sample2 ub = ps.get2d(base + 1);
     const Sample2 ur = (depth >= kRouletteFromDepth || it.lobe_sample) ? ps.get2d(base + 2) : Sample2{0.0, 0.0};
@@ -698,8 +698,11 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
   // L is 0 and c would add the noise it removes elsewhere.
   const PosedScene& posed = *ctx.posed;
   const double sin_sun = std::sin(kSunAngularRadiusRad);
+  auto centroid = [&](int p, const PartTriangles& pt, size_t i) -> Vec3 {
+    return posed.body_from_part(p) * (pt.p0[i] + (pt.e1[i] + pt.e2[i]) / 3.0f).cast<double>();
+  };
   auto seen_and_lit = [&](int p, const PartTriangles& pt, size_t i, const Vec3& ng) {
-    const Vec3 x = posed.body_from_part(p) * (pt.p0[i] + (pt.e1[i] + pt.e2[i]) / 3.0f).cast<double>();
+    const Vec3 x = centroid(p, pt, i);
     double t;
     return seen_first(ctx.scene, cam, x, t) && !occluded(ctx.scene, x + ng * ctx.eps, sun_dir);
   };
@@ -730,10 +733,9 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
       // irradiance), lit by the Sun or not
       double glint_guess = 0.0;
       if (ctx.glints.size() > 0) {
-        const Vec3 c = posed.body_from_part(p) * (pt.p0[i] + (pt.e1[i] + pt.e2[i]) / 3.0f).cast<double>();
-        const double e = ctx.glints.irradiance_guess(c, ng);
-        if (e > 0.0) {
-          const Spectrum f = mat.bxdf->f_smooth(ShadingFrame::from_normal(ng).to_local(obs_dir), Vec3(0, 0, 1));
+        const Spectrum f = mat.bxdf->f_smooth(ShadingFrame::from_normal(ng).to_local(obs_dir), Vec3(0, 0, 1));
+        if (!f.is_black()) {  // (an all-specular MLI facet has none: skip the faces)
+          const double e = ctx.glints.irradiance_guess(centroid(p, pt, i), ng);
           for (int b = 0; b < n_bands_; ++b) glint_guess = std::max(glint_guess, static_cast<double>(f[b]) * e);
         }
       }

@@ -14,9 +14,10 @@ struct ConeSampler {
   ShadingFrame frame;
   double cos_max = 1.0, pdf = 0.0;
   ConeSampler() = default;
-  ConeSampler(const Vec3& axis, double cos_max_) : frame(ShadingFrame::from_normal(axis)), cos_max(cos_max_) {
-    pdf = 1.0 / (2.0 * kPi * (1.0 - cos_max));
-  }
+  ConeSampler(const Vec3& axis, double cos_max_)
+      : frame(ShadingFrame::from_normal(axis)), cos_max(cos_max_), pdf(uniform_pdf(cos_max_)) {}
+  /// The uniform solid-angle density on a cap of half-angle acos(cos_max).
+  static double uniform_pdf(double cos_max) { return 1.0 / (2.0 * kPi * (1.0 - cos_max)); }
   Vec3 sample(double u1, double u2) const {
     const double c = 1.0 - u1 * (1.0 - cos_max);
     const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
