@@ -15,6 +15,7 @@
 
 #include "bench/bench_flags.hpp"
 #include "renderer/integrator/path_tracer.hpp"
+#include "renderer/integrator/visible_regions.hpp"
 #include "renderer/model/articulation.hpp"
 #include "renderer/sampling/hash.hpp"
 #include "renderer/scene/model_source.hpp"
@@ -129,6 +130,26 @@ static int run(int argc, char** argv) {
     const auto t0 = Clock::now();
     for (int e = 0; e < n; ++e) tiny.render(pose, phase_view(30), static_cast<std::uint64_t>(e), nullptr);
     std::printf("per-epoch overhead (1 pixel, 2 samples): %.1f us\n", 1e6 * seconds_since(t0) / n);
+  }
+
+  {  // of which: the exact cut of each triangle's seen and lit pieces (visible_regions.hpp)
+    const auto parts = part_triangles(model);
+    const PosedScene posed = fixed.scene().pose(pose);
+    const ViewGeometry v = phase_view(30);
+    const int n = 200;
+    size_t cut = 0, inexact = 0;
+    const auto t0 = Clock::now();
+    for (int e = 0; e < n; ++e) {
+      const VisibleRegions r(parts, posed, v.obs_dir_body, v.sun_dir_body, 1e-4);
+      if (e == 0)
+        for (size_t p = 0; p < parts.size(); ++p)
+          for (size_t i = 0; i < parts[p].prim.size(); ++i) {
+            cut += r.triangle(static_cast<int>(p), i).count > 0;
+            inexact += !r.triangle(static_cast<int>(p), i).exact;
+          }
+    }
+    std::printf("visible-region cut (phase 30): %.1f us/epoch; %zu triangles in pieces, %zu left inexact\n",
+                1e6 * seconds_since(t0) / n, cut, inexact);
   }
 
   // time to 1% (1σ) on the total V intensity at phase 30°, over a few resolutions

@@ -22,12 +22,15 @@ class DirectControlVariate {
   explicit DirectControlVariate(int parts) : values_(static_cast<size_t>(parts)), integral_m2_(static_cast<size_t>(parts)) {}
 
   /// The part's vertex values, per triangle in PartTriangles order (empty: no control
-  /// variate for the part); the integral uses `area`'s projected areas.
+  /// variate for the part); c is these values on the triangle's lit pieces
+  /// (VisibleRegions::Piece::lit) and 0 elsewhere, so the integral is each triangle's
+  /// projected area × its lit share × the linear function at the lit pieces' centroid.
   void set(int part, std::vector<VertexValues> values, const ProjectedArea& area);
 
   bool active(int part) const { return !values_[static_cast<size_t>(part)].empty(); }
-  /// c at the sampled point (its triangle and barycentric coordinates).
+  /// c at the sampled point (its triangle and barycentric coordinates); 0 off the lit pieces.
   Spectrum at(int part, const ProjectedArea::Point& pt) const {
+    if (!pt.lit) return Spectrum();
     const VertexValues& v = values_[static_cast<size_t>(part)][pt.tri];
     return v[0] * (1.0f - pt.b1 - pt.b2) + v[1] * pt.b1 + v[2] * pt.b2;
   }

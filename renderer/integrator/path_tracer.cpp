@@ -10,6 +10,7 @@
 #include "dynamics/core/error.hpp"
 #include "renderer/integrator/camera.hpp"
 #include "renderer/integrator/mirror_guides.hpp"
+#include "renderer/integrator/visible_regions.hpp"
 #include "renderer/material/wrinkle_slopes.hpp"
 #include "renderer/sampling/cone_sampler.hpp"
 #include "renderer/sampling/sampler.hpp"
@@ -642,14 +643,16 @@ void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& ca
         const PixelSampler ps(key, j);
         const Sample2 u = ps.get2d(0);
         const ProjectedArea::Point pt = area.sample(t.part, (block + u.x) * (1.0 / kBlocks), u.y);
-        double t_expect;
-        const bool seen = seen_first(ctx.scene, cam, pt.x_body, t_expect);
-        const Vec3 org = pt.x_body + cam.w * t_expect;
-        Spectrum L;
-        ++rays;
         // The sample counts only if its point is the first surface the observer sees there:
         // nothing nearer than it (less a tolerance for coplanar faces). Then the point itself
-        // is the first hit, and an occlusion query (any hit, early out) does.
+        // is the first hit, and an occlusion query (any hit, early out) does. On an exactly
+        // cut triangle the point lies on a seen piece already, and the query is left out (what
+        // it would still find: the float rounding of the cut's edges, ~1e-7 of the area).
+        double t_expect = cam.depth_m - pt.x_body.dot(cam.w);
+        bool seen = true;
+        if (!pt.seen) seen = seen_first(ctx.scene, cam, pt.x_body, t_expect), ++rays;
+        const Vec3 org = pt.x_body + cam.w * t_expect;
+        Spectrum L;
         if (seen) {
           const Hit h{t_expect, static_cast<unsigned>(t.part), pt.prim, pt.b1, pt.b2};
           L = li_from_hit(ctx, org, dir, h, ps, rays) * static_cast<float>(pt.weight);
@@ -800,8 +803,9 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
       if (smooth) probes.push_back({p, i});
     }
   }
-  // every part's probes in one parallel loop (a loop per part cost more than its rays)
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, probes.size(), 32), [&](const tbb::blocked_range<size_t>& r) {
+  // every part's probes in one parallel loop (a loop per part cost more than its rays); with
+  // the cut regions the control variate knows its lit pieces and needs no probe
+  if (!area.regions().cut()) tbb::parallel_for(tbb::blocked_range<size_t>(0, probes.size(), 32), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t k = r.begin(); k != r.end(); ++k) {
       const auto [p, i] = probes[k];
       const PartTriangles& pt = triangles_[static_cast<size_t>(p)];
@@ -886,7 +890,9 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
   // pass makes the estimate, which is therefore unbiased (its allocation does not depend on
   // its own samples). If its σ still exceeds the target, the result says so
   // (noise_target_missed) instead of looking converged.
-  ProjectedArea area(triangles_, posed, obs_dir);
+  const double frame_m = cam.pixel_m * std::max(cam.width, cam.height);
+  const VisibleRegions regions(triangles_, posed, obs_dir, sun_dir, 1e-5 * std::max(1.0, frame_m));
+  ProjectedArea area(triangles_, posed, obs_dir, regions);
   const int nb = n_bands_, np = area.parts();
   DirectControlVariate cv(np);
   set_facet_importance(ctx, cam, obs_dir, sun_dir, area, cv);

@@ -1,5 +1,7 @@
 #include "renderer/integrator/projected_area.hpp"
 
+#include "renderer/integrator/visible_regions.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -46,25 +48,42 @@ std::vector<PartTriangles> part_triangles(const Model& model) {
       t.area_m2.push_back(0.5f * c.norm());
       t.normal.push_back(c.normalized());
     }
+    // in front of a plane by more than 1e-5 of the part's size (a mesh written with 6 decimals
+    // puts the sail's coplanar vertices 5 µm off their planes; such an occluder could hide a
+    // sliver of ~1e-6 of a triangle's area, which the cut then ignores)
+    const float eps = 1e-5f * (hi - lo).norm();
+    t.self_occluding = false;
+    for (size_t i = 0; i < t.p0.size() && !t.self_occluding; ++i)
+      for (const auto& v : m.positions)
+        if (t.normal[i].dot(v - t.p0[i]) > eps) {
+          t.self_occluding = true;
+          break;
+        }
   }
   return out;
 }
 
 ProjectedArea::ProjectedArea(const std::vector<PartTriangles>& parts, const PosedScene& posed,
-                             const Eigen::Vector3d& obs_dir)
-    : parts_(&parts), posed_(&posed), cdf_(parts.size()), sampling_cdf_(parts.size()), weight_(parts.size()),
-      guess_(parts.size(), 0.0) {
+                             const Eigen::Vector3d& obs_dir, const VisibleRegions& regions)
+    : parts_(&parts), posed_(&posed), regions_(&regions), obs_part_(parts.size()), cdf_(parts.size()),
+      sampling_cdf_(parts.size()), weight_(parts.size()), guess_(parts.size(), 0.0) {
   for (size_t p = 0; p < parts.size(); ++p) {
-    const Eigen::Vector3f o_part = (posed.rotation(static_cast<int>(p)).transpose() * obs_dir).cast<float>();
+    obs_part_[p] = (posed.rotation(static_cast<int>(p)).transpose() * obs_dir).cast<float>();
     const PartTriangles& t = parts[p];
     std::vector<double>& c = cdf_[p];
     c.resize(t.area_m2.size());
     double acc = 0.0;
     for (size_t i = 0; i < t.area_m2.size(); ++i) {
-      acc += static_cast<double>(t.area_m2[i]) * std::max(0.0f, t.normal[i].dot(o_part));
+      const double seen = regions.triangle(static_cast<int>(p), i).seen;
+      acc += seen == 0.5 ? facing_area_m2(static_cast<int>(p), i) : facing_area_m2(static_cast<int>(p), i) * 2.0 * seen;
       c[i] = acc;
     }
   }
+}
+
+double ProjectedArea::facing_area_m2(int part, size_t i) const {
+  const PartTriangles& t = (*parts_)[static_cast<size_t>(part)];
+  return static_cast<double>(t.area_m2[i]) * std::max(0.0f, t.normal[i].dot(obs_part_[static_cast<size_t>(part)]));
 }
 
 double ProjectedArea::total_m2() const {
@@ -105,12 +124,13 @@ ProjectedArea::Point ProjectedArea::sample(int part, double u1, double u2) const
                                     c.size() - 1);
   const double lo = i == 0 ? 0.0 : c[i - 1];
   const double r = std::clamp((target - lo) / (c[i] - lo), 0.0, 1.0);
-  const double s = std::sqrt(r);
+  double b1, b2;
+  bool lit, seen;
+  regions_->sample(part, i, r, u2, b1, b2, lit, seen);
   const PartTriangles& t = (*parts_)[static_cast<size_t>(part)];
-  const Eigen::Vector3d x_part = t.p0[i].cast<double>() + s * (1.0 - u2) * t.e1[i].cast<double>() +
-                                 s * u2 * t.e2[i].cast<double>();
-  return {posed_->body_from_part(part) * x_part, t.prim[i], static_cast<unsigned>(i), static_cast<float>(s * (1.0 - u2)),
-          static_cast<float>(s * u2), importance ? weight_[static_cast<size_t>(part)][i] : 1.0};
+  const Eigen::Vector3d x_part = t.p0[i].cast<double>() + b1 * t.e1[i].cast<double>() + b2 * t.e2[i].cast<double>();
+  return {posed_->body_from_part(part) * x_part, t.prim[i], static_cast<unsigned>(i), static_cast<float>(b1),
+          static_cast<float>(b2), importance ? weight_[static_cast<size_t>(part)][i] : 1.0, lit, seen};
 }
 
 }  // namespace glint::render

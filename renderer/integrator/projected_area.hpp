@@ -13,6 +13,8 @@
 
 namespace glint::render {
 
+class VisibleRegions;
+
 /// The triangles of one part in its own frame, as an origin and two edges, built once, in
 /// Morton order of their centroids: consecutive triangles are neighbours, so a sample stream
 /// stratified along the cumulative area is stratified over the surface, as pixels are over
@@ -22,22 +24,31 @@ struct PartTriangles {
   std::vector<Eigen::Vector3f> p0, e1, e2;  ///< [m] part frame
   std::vector<Eigen::Vector3f> normal;      ///< unit geometric normal, part frame
   std::vector<float> area_m2;               ///< [m²]
+  /// Whether some vertex of the part lies in front of one of its triangles' planes: if not
+  /// (a box, a cylinder, a plate), none of its triangles can hide or shade another of it.
+  bool self_occluding = true;
 };
 
 std::vector<PartTriangles> part_triangles(const Model& model);
 
-/// One epoch: per part, the cumulative projected area of its front-facing triangles.
+/// One epoch: per part, the cumulative projected area of its front-facing triangles, of the
+/// pieces of them the observer sees (visible_regions.hpp; `regions` must outlive this).
 class ProjectedArea {
  public:
-  ProjectedArea(const std::vector<PartTriangles>& parts, const PosedScene& posed, const Eigen::Vector3d& obs_dir);
+  ProjectedArea(const std::vector<PartTriangles>& parts, const PosedScene& posed, const Eigen::Vector3d& obs_dir,
+                const VisibleRegions& regions);
 
   int parts() const { return static_cast<int>(cdf_.size()); }
   double area_m2(int part) const { return cdf_[static_cast<size_t>(part)].empty() ? 0.0 : cdf_[static_cast<size_t>(part)].back(); }
-  /// [m²] projected area of triangle i (PartTriangles order) of `part`; 0 if it faces away.
+  /// [m²] projected area of the seen pieces of triangle i (PartTriangles order) of `part`; 0
+  /// if it faces away or is hidden.
   double triangle_area_m2(int part, size_t i) const {
     const std::vector<double>& c = cdf_[static_cast<size_t>(part)];
     return c[i] - (i ? c[i - 1] : 0.0);
   }
+  /// [m²] projected area of all of triangle i, seen or not; 0 if it faces away.
+  double facing_area_m2(int part, size_t i) const;
+  const VisibleRegions& regions() const { return *regions_; }
   double total_m2() const;
 
   /// Importance over the triangles of `part` (in PartTriangles order): afterwards triangle i
@@ -55,8 +66,11 @@ class ProjectedArea {
     unsigned tri;            ///< triangle index in PartTriangles order
     float b1, b2;            ///< barycentric coordinates of the triangle's vertices 1 and 2
     double weight;           ///< density ratio (area density / sampling density): 1 without importance
+    bool lit;                ///< on a piece the Sun's centre lights (VisibleRegions)
+    bool seen;               ///< on a piece known to be seen (an exact cut): no visibility ray needed
   };
-  /// A point of `part` (area_m2(part) > 0), uniform in projected area within its triangle; u1
+  /// A point of `part` (area_m2(part) > 0), uniform in projected area on its triangle's seen
+  /// pieces; u1
   /// picks the triangle (by projected area, or by importance) and, rescaled, the first
   /// barycentric coordinate, so a stratified (u1, u2) stays stratified over the part's surface.
   /// E[weight · g(point)] = mean of g over the part's projected area, for any g.
@@ -65,6 +79,8 @@ class ProjectedArea {
  private:
   const std::vector<PartTriangles>* parts_;
   const PosedScene* posed_;
+  const VisibleRegions* regions_;
+  std::vector<Eigen::Vector3f> obs_part_;  // [part]: the observer's direction in the part's frame
   std::vector<std::vector<double>> cdf_;  // [part][triangle]: inclusive prefix sums of projected area
   std::vector<std::vector<double>> sampling_cdf_;  // [part][triangle]: of importance; empty = cdf_
   std::vector<std::vector<double>> weight_;        // [part][triangle]: density ratio

@@ -9,6 +9,7 @@
 
 #include "renderer/integrator/direct_control_variate.hpp"
 #include "renderer/integrator/render_engine.hpp"
+#include "renderer/integrator/visible_regions.hpp"
 #include "renderer/model/articulation.hpp"
 #include "renderer/sampling/hash.hpp"
 #include "renderer/scene/primitives.hpp"
@@ -32,7 +33,8 @@ TEST_CASE("the control variate's integral is the mean of c over the sampled poin
   const auto tris = part_triangles(sphere);
   const Eigen::Vector3d obs = dir_deg(35, 20);
   for (bool importance : {false, true}) {
-    ProjectedArea area(tris, posed, obs);
+    const VisibleRegions whole(tris);
+    ProjectedArea area(tris, posed, obs, whole);
     const size_t n_tri = tris[0].prim.size();
     if (importance) {  // an arbitrary positive guess: the weights must undo it
       std::vector<double> guess(n_tri);
