@@ -1,6 +1,7 @@
 #pragma once
 // Unidirectional path tracer (pbrt-style): paths start on the object's projected area seen by
-// the observer (projected_area.hpp, each part a stratum), next-event estimation to
+// the observer (projected_area.hpp, each part a stratum; on each triangle's exactly cut seen
+// pieces, visible_regions.hpp), next-event estimation to
 // the Sun as a finite disk (angular radius 0.2666°) combined with BRDF sampling by multiple
 // importance sampling (power heuristic), optional Earthshine by next-event estimation only,
 // Russian roulette from the fifth vertex on, max_depth surface interactions.

@@ -38,4 +38,19 @@ inline Model right_angle_corner(const std::string& name, const std::string& mate
   return corner;
 }
 
+/// The unit square A (z = 0) under the strip B (x in [0, 0.6], y in [0, 1], z = 0.5), both
+/// facing +z, in one open part of material `material`: B hides and shades parts of A.
+inline Model strip_over_square(const std::string& material = "lambert50") {
+  Model two;
+  two.name = "strip over square";
+  two.materials = {material};
+  Part part;
+  part.name = "plates";
+  part.closed = false;
+  add_quad(part, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
+  add_quad(part, {0, 0, 0.5f}, {0.6f, 0, 0.5f}, {0.6f, 1, 0.5f}, {0, 1, 0.5f});
+  two.parts.push_back(std::move(part));
+  return two;
+}
+
 }  // namespace glint::render::test

@@ -90,18 +90,11 @@ TEST_CASE("with the control variate a lit, seen Lambertian plate is exact, and o
   CHECK(r.bands[0].sigma_m2 < 1e-4 * ref);
 
   // A unit square A (z = 0) under a strip B (x in [0, 0.6], z = 0.5), both facing +z, seen
-  // from +z, the Sun 20° toward −x: B hides x < 0.6 of A and shadows x in [0.182, 0.782]. The
-  // centre of one of A's triangles is hidden (no control variate), the other's is seen and
-  // lit but its triangle is partly hidden and shadowed. I = ρ/π cos 20° (0.6 + 0.218) m².
-  Model two;
-  two.name = "strip over square";
-  two.materials = {"lambert50"};
-  Part part;
-  part.name = "plates";
-  part.closed = false;
-  add_quad(part, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
-  add_quad(part, {0, 0, 0.5f}, {0.6f, 0, 0.5f}, {0.6f, 1, 0.5f}, {0, 1, 0.5f});
-  two.parts.push_back(std::move(part));
+  // from +z, the Sun 20° toward −x: B hides x < 0.6 of A and shadows x in [0.182, 0.782].
+  // Samples land on A's seen pieces only, and the control variate covers exactly its lit
+  // ones (visible_regions.hpp), so what is left to sample is the Sun disk's penumbra along
+  // the shadow's edges. I = ρ/π cos 20° (0.6 + 0.218) m².
+  const Model two = strip_over_square();
   s.spp = 16;
   const auto engine = make_path_tracer(two, lib, s);
   const ViewGeometry oblique{dir_deg(20, 180), Eigen::Vector3d::UnitZ(), std::nullopt};
@@ -116,5 +109,5 @@ TEST_CASE("with the control variate a lit, seen Lambertian plate is exact, and o
   }
   INFO("mean of " << K << " renders " << m << " ± " << std::sqrt(v) << ", closed form " << ref2);
   CHECK(std::abs(m - ref2) < 4.0 * std::sqrt(v) + 1e-3 * ref2);  // (the Sun disk's penumbra: symmetric, < 1e-4)
-  CHECK(std::sqrt(v) < 0.005 * ref2);
+  CHECK(std::sqrt(v) < 5e-4 * ref2);  // (9e-5 measured)
 }

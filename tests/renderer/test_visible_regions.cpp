@@ -30,20 +30,6 @@ double uniform(std::uint64_t i, std::uint64_t stream) {  // a counter-based unif
   return static_cast<double>(hash_combine(i, stream) >> 11) * 0x1.0p-53;
 }
 
-/// The unit square A (z = 0) under the strip B (x in [0, 0.6], z = 0.5), both facing +z.
-Model strip_over_square() {
-  Model two;
-  two.name = "strip over square";
-  two.materials = {"lambert50"};
-  Part part;
-  part.name = "plates";
-  part.closed = false;
-  add_quad(part, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
-  add_quad(part, {0, 0, 0.5f}, {0.6f, 0, 0.5f}, {0.6f, 1, 0.5f}, {0, 1, 0.5f});
-  two.parts.push_back(std::move(part));
-  return two;
-}
-
 /// Σ over triangles of (seen area, lit area) in m² of surface (not projected).
 std::pair<double, double> surface_areas(const std::vector<PartTriangles>& tris, const VisibleRegions& r) {
   double seen = 0.0, lit = 0.0;
