@@ -25,47 +25,50 @@ double uniform(std::uint64_t i, std::uint64_t stream) {  // a counter-based unif
 }  // namespace
 
 TEST_CASE("the control variate's integral is the mean of c over the sampled points", "[control_variate]") {
-  // A faceted sphere seen obliquely: triangles of unequal projected area; vertex values that
-  // differ per vertex, so a wrong barycentric order or area weight changes the mean.
-  const Model sphere = make_sphere(1.0, 2, "lambert50", false);
-  const SceneModel scene(sphere);
-  const PosedScene posed = scene.pose(pose_model(sphere));
-  const auto tris = part_triangles(sphere);
-  const Eigen::Vector3d obs = dir_deg(35, 20);
-  for (bool importance : {false, true}) {
-    const VisibleRegions whole(tris);
-    ProjectedArea area(tris, posed, obs, whole);
-    const size_t n_tri = tris[0].prim.size();
-    if (importance) {  // an arbitrary positive guess: the weights must undo it
-      std::vector<double> guess(n_tri);
-      for (size_t i = 0; i < n_tri; ++i) guess[i] = 0.1 + uniform(i, 7);
-      area.set_importance(0, guess, 0.3);
+  // A faceted sphere seen obliquely (triangles of unequal projected area; not cut), and a strip
+  // over a square cut into seen and lit pieces (c is zero off the lit ones); vertex values that
+  // differ per vertex, so a wrong barycentric order, area weight or piece changes the mean.
+  const Model sphere = make_sphere(1.0, 2, "lambert50", false), strip = strip_over_square();
+  for (const Model* model : {&sphere, &strip}) {
+    const SceneModel scene(*model);
+    const PosedScene posed = scene.pose(pose_model(*model));
+    const auto tris = part_triangles(*model);
+    const Eigen::Vector3d obs = dir_deg(35, 20), sun = dir_deg(25, 170);
+    const VisibleRegions regions = model == &sphere ? VisibleRegions(tris) : VisibleRegions(tris, posed, obs, sun, 1e-6);
+    for (bool importance : {false, true}) {
+      ProjectedArea area(tris, posed, obs, regions);
+      const size_t n_tri = tris[0].prim.size();
+      if (importance) {  // an arbitrary positive guess: the weights must undo it
+        std::vector<double> guess(n_tri);
+        for (size_t i = 0; i < n_tri; ++i) guess[i] = 0.1 + uniform(i, 7);
+        area.set_importance(0, guess, 0.3);
+      }
+      std::vector<DirectControlVariate::VertexValues> values(n_tri);
+      for (size_t i = 0; i < n_tri; ++i)
+        for (size_t k = 0; k < 3; ++k) values[i][k] = Spectrum(static_cast<float>(uniform(3 * i + k, 11)));
+      DirectControlVariate cv(1);
+      cv.set(0, values, area);
+      REQUIRE(cv.active(0));
+      const int n = 400000;
+      double s1 = 0.0, s2 = 0.0, max_dx = 0.0;
+      int wrong_prim = 0;
+      for (int j = 0; j < n; ++j) {
+        const ProjectedArea::Point pt = area.sample(0, uniform(static_cast<std::uint64_t>(j), 1), uniform(static_cast<std::uint64_t>(j), 2));
+        const double y = pt.weight * cv.at(0, pt)[0];
+        s1 += y, s2 += y * y;
+        // the barycentric coordinates describe the sampled point itself
+        const Eigen::Vector3f x = tris[0].p0[pt.tri] + pt.b1 * tris[0].e1[pt.tri] + pt.b2 * tris[0].e2[pt.tri];
+        max_dx = std::max(max_dx, (posed.body_from_part(0) * x.cast<double>() - pt.x_body).norm());
+        wrong_prim += tris[0].prim[pt.tri] != pt.prim;
+      }
+      const double mean = s1 / n, se = std::sqrt((s2 / n - mean * mean) / n);
+      const double want = cv.integral_m2(0, 0) / area.area_m2(0);
+      INFO(model->name << ", importance=" << importance << " sample mean " << mean << " ± " << se << ", integral / A = " << want);
+      CHECK(std::abs(mean - want) < 4.0 * se);
+      CHECK(se < 0.002 * want);  // the check above can see a 1% error
+      CHECK(max_dx < 1e-5);
+      CHECK(wrong_prim == 0);
     }
-    std::vector<DirectControlVariate::VertexValues> values(n_tri);
-    for (size_t i = 0; i < n_tri; ++i)
-      for (size_t k = 0; k < 3; ++k) values[i][k] = Spectrum(static_cast<float>(uniform(3 * i + k, 11)));
-    DirectControlVariate cv(1);
-    cv.set(0, values, area);
-    REQUIRE(cv.active(0));
-    const int n = 400000;
-    double s1 = 0.0, s2 = 0.0, max_dx = 0.0;
-    int wrong_prim = 0;
-    for (int j = 0; j < n; ++j) {
-      const ProjectedArea::Point pt = area.sample(0, uniform(static_cast<std::uint64_t>(j), 1), uniform(static_cast<std::uint64_t>(j), 2));
-      const double y = pt.weight * cv.at(0, pt)[0];
-      s1 += y, s2 += y * y;
-      // the barycentric coordinates describe the sampled point itself
-      const Eigen::Vector3f x = tris[0].p0[pt.tri] + pt.b1 * tris[0].e1[pt.tri] + pt.b2 * tris[0].e2[pt.tri];
-      max_dx = std::max(max_dx, (posed.body_from_part(0) * x.cast<double>() - pt.x_body).norm());
-      wrong_prim += tris[0].prim[pt.tri] != pt.prim;
-    }
-    const double mean = s1 / n, se = std::sqrt((s2 / n - mean * mean) / n);
-    const double want = cv.integral_m2(0, 0) / area.area_m2(0);
-    INFO("importance=" << importance << " sample mean " << mean << " ± " << se << ", integral / A = " << want);
-    CHECK(std::abs(mean - want) < 4.0 * se);
-    CHECK(se < 0.002 * want);  // the check above can see a 1% error
-    CHECK(max_dx < 1e-5);
-    CHECK(wrong_prim == 0);
   }
 }
 

@@ -13,7 +13,6 @@
 #include <limits>
 
 #include "renderer/integrator/convex_polygon.hpp"
-#include "renderer/integrator/direct_control_variate.hpp"
 #include "renderer/integrator/projected_area.hpp"
 #include "renderer/integrator/visible_regions.hpp"
 #include "renderer/model/articulation.hpp"
@@ -266,35 +265,4 @@ TEST_CASE("GOES 8: seen and lit areas match brute-force ray casting; sampled poi
     CHECK(hidden <= m / 2000);
     CHECK(wrong_lit <= m / 2000);
   }
-}
-
-TEST_CASE("on cut regions the control variate's integral is the mean of c over the sampled points", "[visible_regions]") {
-  const Model two = strip_over_square();
-  const SceneModel scene(two);
-  const PosedScene posed = scene.pose(pose_model(two));
-  const auto tris = part_triangles(two);
-  const Eigen::Vector3d obs = dir_deg(30, 20), sun = dir_deg(25, 170);
-  const VisibleRegions r(tris, posed, obs, sun, 1e-6);
-  ProjectedArea area(tris, posed, obs, r);
-  const size_t n_tri = tris[0].prim.size();
-  std::vector<double> guess(n_tri);
-  for (size_t i = 0; i < n_tri; ++i) guess[i] = 0.1 + uniform(i, 7);
-  area.set_importance(0, guess, 0.3);
-  std::vector<DirectControlVariate::VertexValues> values(n_tri);
-  for (size_t i = 0; i < n_tri; ++i)
-    for (size_t k = 0; k < 3; ++k) values[i][k] = Spectrum(static_cast<float>(uniform(3 * i + k, 11)));
-  DirectControlVariate cv(1);
-  cv.set(0, values, area);
-  const int n = 400000;
-  double s1 = 0.0, s2 = 0.0;
-  for (int j = 0; j < n; ++j) {
-    const ProjectedArea::Point pt = area.sample(0, uniform(static_cast<std::uint64_t>(j), 1), uniform(static_cast<std::uint64_t>(j), 2));
-    const double y = pt.weight * cv.at(0, pt)[0];
-    s1 += y, s2 += y * y;
-  }
-  const double mean = s1 / n, se = std::sqrt((s2 / n - mean * mean) / n);
-  const double want = cv.integral_m2(0, 0) / area.area_m2(0);
-  INFO("sample mean " << mean << " ± " << se << ", integral / A = " << want);
-  CHECK(std::abs(mean - want) < 4.0 * se);
-  CHECK(se < 0.002 * want);
 }
