@@ -800,12 +800,12 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
       bool smooth = false;
       for (const Spectrum& s : cv_i)
         for (int b = 0; b < n_bands_; ++b) smooth = smooth || s[b] > 0.0f;
-      if (smooth) probes.push_back({p, i});
+      if (smooth && !area.regions().cut()) probes.push_back({p, i});
     }
   }
   // every part's probes in one parallel loop (a loop per part cost more than its rays); with
-  // the cut regions the control variate knows its lit pieces and needs no probe
-  if (!area.regions().cut()) tbb::parallel_for(tbb::blocked_range<size_t>(0, probes.size(), 32), [&](const tbb::blocked_range<size_t>& r) {
+  // the cut regions the control variate knows its lit pieces and there are none
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, probes.size(), 32), [&](const tbb::blocked_range<size_t>& r) {
     for (size_t k = r.begin(); k != r.end(); ++k) {
       const auto [p, i] = probes[k];
       const PartTriangles& pt = triangles_[static_cast<size_t>(p)];

@@ -74,8 +74,8 @@ ProjectedArea::ProjectedArea(const std::vector<PartTriangles>& parts, const Pose
     c.resize(t.area_m2.size());
     double acc = 0.0;
     for (size_t i = 0; i < t.area_m2.size(); ++i) {
-      const double seen = regions.triangle(static_cast<int>(p), i).seen;
-      acc += seen == 0.5 ? facing_area_m2(static_cast<int>(p), i) : facing_area_m2(static_cast<int>(p), i) * 2.0 * seen;
+      // (seen is ½ for a whole triangle: × 2 × ½ is exact, so uncut meshes keep their bits)
+      acc += facing_area_m2(static_cast<int>(p), i) * 2.0 * regions.triangle(static_cast<int>(p), i).seen;
       c[i] = acc;
     }
   }

@@ -300,7 +300,8 @@ VisibleRegions::VisibleRegions(const std::vector<PartTriangles>& parts, const Po
       }
       seen.assign(1, whole_triangle());
       seen_grid.candidates(g, occ, stamp, ++query);
-      bool complete = true, lit_complete = true;
+      bool complete = true, lit_complete = true;  // (the lit cut's completeness is not needed: an
+                                                  // uncut shadow only leaves c where L may be 0)
       const bool cut_seen = cut_pieces(t, tris, occ, obs_dir, tol_m, seen, nullptr, complete);
       out.exact = complete && !inexact[static_cast<size_t>(owner[g].first)];
       const bool sunward = t.n.dot(sun_dir) > 0.0;
@@ -309,7 +310,7 @@ VisibleRegions::VisibleRegions(const std::vector<PartTriangles>& parts, const Po
       if (sunward && !seen.empty()) {
         sun_grid.candidates(g, occ, stamp, ++query);
         lit = seen;
-        cut_lit = cut_pieces(t, tris, occ, sun_dir, tol_m, lit, &shade, lit_complete);  // (incomplete: c where L may be 0)
+        cut_lit = cut_pieces(t, tris, occ, sun_dir, tol_m, lit, &shade, lit_complete);
       } else {
         shade = seen;
       }
@@ -357,16 +358,12 @@ void VisibleRegions::sample(int part, size_t i, double r, double u2, double& b1,
   const Piece* pc = std::upper_bound(first, last, target, [](double x, const Piece& q) { return x < q.cum_area; });
   if (pc == last) --pc;
   const double lo = pc == first ? 0.0 : (pc - 1)->cum_area;
-  double local = std::clamp((target - lo) / (pc->cum_area - lo), 0.0, 1.0);
-  // a fan from the first vertex; pick its triangle by area, then uniform in it
+  // a fan from the first vertex; pick its triangle by area (the piece's area is its step in
+  // cum_area), then uniform in it
   const ConvexPolygon& poly = pc->poly;
   const Vec2& a = poly.v[0];
-  double total = 0.0;
-  for (int k = 1; k + 1 < poly.n; ++k) {
-    const Vec2 e = poly.v[static_cast<size_t>(k)] - a, f = poly.v[static_cast<size_t>(k + 1)] - a;
-    total += 0.5 * (e.x() * f.y() - e.y() * f.x());
-  }
-  double want = local * total, acc = 0.0;
+  const double want = std::clamp(target - lo, 0.0, pc->cum_area - lo);
+  double acc = 0.0;
   int k = 1;
   double fan = 0.0;
   for (; k + 1 < poly.n; ++k) {
