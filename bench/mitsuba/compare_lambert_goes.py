@@ -78,8 +78,8 @@ def intensity(scene, pixel_area, spp, seed):
     return total, t
 
 
-def mitsuba_view(scene_dir, meta, view, seeds, ref_seeds, ref_spp, judged_spp):
-    ref_scene, pa = load_scene(scene_dir, meta, view, "independent", ref_spp)
+def mitsuba_view(scene_dir, meta, view, seeds, ref_seeds, ref_spp, judged_spp, ref_sampler):
+    ref_scene, pa = load_scene(scene_dir, meta, view, ref_sampler, ref_spp)
     vals = [intensity(ref_scene, pa, ref_spp, 1_000_000 + r)[0] for r in range(ref_seeds)]
     ref = sum(vals) / len(vals)
     ref_rel_se = math.sqrt(max(0.0, sum((x - ref) ** 2 for x in vals) / (len(vals) - 1) / len(vals))) / ref
@@ -105,12 +105,19 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default="build")
     ap.add_argument("--seeds", type=int, default=16)
-    ap.add_argument("--ref-seeds", type=int, default=8)
+    ap.add_argument("--ref-seeds", type=int, default=32)
     ap.add_argument("--ref-spp", type=int, default=1024)
-    ap.add_argument("--spp", default="1,4,16,64")
+    ap.add_argument("--spp", default="1,4,16,64,256,1024")
+    ap.add_argument("--ref-sampler", default="multijitter",
+                    help="Mitsuba's reference sampler (any is unbiased over seeds; multijitter converges fastest here)")
     ap.add_argument("--views", default="0,1,2,3,4")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--glint-json", help="saved output of `bench_lambert_goes glint` (else it is run)")
+    ap.add_argument("--glint-spp", default="2,4,16,64,256", help="Glint's fixed-spp settings")
+    ap.add_argument("--glint-targets", default="0.002,0.001,0.0005,0.0002,0.0001,0.00005,0.000025",
+                    help="Glint's adaptive settings (target relative sigma; down to where the error is a few "
+                         "times the reference's, as for Mitsuba's largest spp)")
+    ap.add_argument("--glint-pilot", default="2", help="pilot spp of Glint's adaptive settings")
     ap.add_argument("--resolution", type=int, default=64,
                     help="pixels on the frame's longer side, both renderers (smaller: errors nearer 1%%)")
     ap.add_argument("--out", help="write both sides' figures to this JSON file")
@@ -128,7 +135,8 @@ def main():
             glint = json.load(f)
     else:
         out = subprocess.run([exe, "glint", "--threads", str(a.threads), "--seeds", str(a.seeds),
-                              "--resolution", str(a.resolution)], check=True,
+                              "--resolution", str(a.resolution), "--spp", a.glint_spp, "--targets", a.glint_targets,
+                              "--pilot", a.glint_pilot], check=True,
                              capture_output=True, text=True).stdout
         glint = json.loads(out)
     views = [int(x) for x in a.views.split(",")]
@@ -138,7 +146,7 @@ def main():
           f"{'glint best t1% ms':>17} {'mitsuba best t1% ms':>19} {'ratio':>6}  (mitsuba best setting)")
     for i in views:
         view = meta["views"][i]
-        m = mitsuba_view(scene_dir, meta, view, a.seeds, a.ref_seeds, a.ref_spp, judged)
+        m = mitsuba_view(scene_dir, meta, view, a.seeds, a.ref_seeds, a.ref_spp, judged, a.ref_sampler)
         g = next(v for v in glint["views"] if v["view"] == i)
         gb = min(g["runs"], key=lambda r: r["time_to_1pct_ms"])
         mb = min(m["runs"], key=lambda r: r["time_to_1pct_ms"])
