@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "dynamics/core/constants.hpp"
@@ -38,6 +39,11 @@ struct Law {
   std::vector<double> cdf;      // at bin edges, cdf[0] = 0, cdf.back() = 1
   std::vector<double> density;  // per bin
   double x0 = 0, dx = 0;        // lower edge of bin 0, bin width (X units)
+  // Guide table: guide[j] = upper_bound(cdf, j / kGuide), where the search for any t in
+  // [j, j + 1) / kGuide starts (a step or two instead of a binary search over 2,041 edges: the
+  // quantile was 8% of a GOES 8 render's CPU in bench_render).
+  static constexpr int kGuide = 4096;
+  std::vector<std::uint32_t> guide;
 };
 
 const Law& law() {
@@ -54,6 +60,10 @@ const Law& law() {
     w.x0 = 0.5 * (-8.0 + 3.5 * h);     // bin i of the sum: centre −8 + (i + 4)·h
     w.density.resize(mass.size());
     for (size_t i = 0; i < mass.size(); ++i) w.density[i] = mass[i] / total / w.dx;
+    w.guide.resize(Law::kGuide + 1);
+    for (int j = 0; j <= Law::kGuide; ++j)
+      w.guide[static_cast<size_t>(j)] = static_cast<std::uint32_t>(
+          std::upper_bound(w.cdf.begin(), w.cdf.end(), static_cast<double>(j) / Law::kGuide) - w.cdf.begin());
     return w;
   }();
   return l;
@@ -64,7 +74,9 @@ const Law& law() {
 double wrinkle_slope_quantile(double u) {
   const Law& w = law();
   const double t = std::clamp(u, 0.0, 1.0);
-  size_t i = static_cast<size_t>(std::upper_bound(w.cdf.begin(), w.cdf.end(), t) - w.cdf.begin());
+  // upper_bound(cdf, t), from the guide entry below t (t ≥ j / kGuide, so it is not past it)
+  size_t i = w.guide[static_cast<size_t>(t * Law::kGuide)];
+  while (i < w.cdf.size() && !(t < w.cdf[i])) ++i;
   i = std::clamp<size_t>(i, 1, w.density.size()) - 1;  // bin i: cdf[i] ≤ t < cdf[i+1]
   while (i + 1 < w.density.size() && !(w.density[i] > 0.0)) ++i;
   const double m = w.cdf[i + 1] - w.cdf[i];
