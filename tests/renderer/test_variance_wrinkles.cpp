@@ -49,6 +49,36 @@ TEST_CASE("the wrinkle slope law has the closed-form moments of ½ Σ cos φ_k",
   }
 }
 
+TEST_CASE("the wrinkle slope quantile inverts the law's CDF everywhere, guide-table seams included", "[variance][wrinkles]") {
+  // F from the density by a fine midpoint sum (cells of 10⁻⁴ against the law's bins of
+  // 1/256: |error| < 10⁻⁴), then F(Q(u)) = u at and beside every multiple of 1/4096, where the
+  // quantile's search starts from a new entry of its guide table, and Q never decreases.
+  const double x0 = -4.0, h = 1e-4;
+  const int m = 80000;
+  std::vector<double> cum(m + 1, 0.0);
+  for (int i = 0; i < m; ++i) cum[i + 1] = cum[i] + wrinkle_slope_density(x0 + (i + 0.5) * h) * h;
+  auto cdf = [&](double x) {
+    const double c = std::clamp((x - x0) / h, 0.0, static_cast<double>(m));
+    const int i = std::min(m - 1, static_cast<int>(c));
+    return cum[i] + (c - i) * (cum[i + 1] - cum[i]);
+  };
+  double worst = 0.0, prev = -1e300;
+  bool monotone = true;
+  for (int j = 0; j <= 4096; ++j) {
+    const double u = j / 4096.0;
+    for (double v : {std::nextafter(u, 0.0), u, std::nextafter(u, 1.0)}) {
+      if (v < 0.0 || v > 1.0) continue;
+      const double q = wrinkle_slope_quantile(v);
+      monotone = monotone && q >= prev;
+      prev = q;
+      worst = std::max(worst, std::abs(cdf(q) - v));
+    }
+  }
+  INFO("max |F(Q(u)) - u| = " << worst);
+  CHECK(monotone);
+  CHECK(worst < 1e-4);
+}
+
 TEST_CASE("the explicit wrinkle field over a large area follows the slope law", "[variance][wrinkles]") {
   // Kolmogorov–Smirnov distance between the explicit field's slopes at hashed points of a
   // 200 λ × 200 λ square and the law: ≤ 0.01 (the finite area and 4·10⁴ points: ~0.005).
