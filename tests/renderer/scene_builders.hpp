@@ -1,6 +1,8 @@
 #pragma once
 // Test helpers: the built-in primitives and a direction from polar angles.
+#include <array>
 #include <cmath>
+#include <initializer_list>
 #include <string>
 
 #include "renderer/integrator/render_engine.hpp"
@@ -38,19 +40,27 @@ inline Model right_angle_corner(const std::string& name, const std::string& mate
   return corner;
 }
 
+/// A model of one open part (`part_name`) made of quads (a b c d each, counter-clockwise about
+/// its normal), all of material `material`.
+inline Model open_quads(const std::string& name, const std::string& part_name, const std::string& material,
+                        std::initializer_list<std::array<Eigen::Vector3f, 4>> quads) {
+  Model m;
+  m.name = name;
+  m.materials = {material};
+  Part part;
+  part.name = part_name;
+  part.closed = false;
+  for (const auto& q : quads) add_quad(part, q[0], q[1], q[2], q[3]);
+  m.parts.push_back(std::move(part));
+  return m;
+}
+
 /// The unit square A (z = 0) under the strip B (x in [0, 0.6], y in [0, 1], z = 0.5), both
 /// facing +z, in one open part of material `material`: B hides and shades parts of A.
 inline Model strip_over_square(const std::string& material = "lambert50") {
-  Model two;
-  two.name = "strip over square";
-  two.materials = {material};
-  Part part;
-  part.name = "plates";
-  part.closed = false;
-  add_quad(part, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
-  add_quad(part, {0, 0, 0.5f}, {0.6f, 0, 0.5f}, {0.6f, 1, 0.5f}, {0, 1, 0.5f});
-  two.parts.push_back(std::move(part));
-  return two;
+  return open_quads("strip over square", "plates", material,
+                    {{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}},
+                     {{{0, 0, 0.5f}, {0.6f, 0, 0.5f}, {0.6f, 1, 0.5f}, {0, 1, 0.5f}}}});
 }
 
 }  // namespace glint::render::test

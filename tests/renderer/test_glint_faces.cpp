@@ -12,7 +12,7 @@
 #include "scene_builders.hpp"
 
 using namespace glint::render;
-using glint::render::test::add_quad;
+using glint::render::test::open_quads;
 using Eigen::Vector3d;
 
 namespace {
@@ -27,16 +27,8 @@ double triangle_solid_angle(const Vector3d& a, const Vector3d& b, const Vector3d
 
 // Two glossy squares of side 1 in one part: z = 0 (normal +z) and, 2 m away, x = 2 (normal −x).
 Model two_squares() {
-  Model m;
-  m.name = "two_squares";
-  m.materials = {"mli"};
-  Part part;
-  part.name = "panels";
-  part.closed = false;
-  add_quad(part, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0});
-  add_quad(part, {2, 0, 0}, {2, 0, 1}, {2, 1, 1}, {2, 1, 0});
-  m.parts.push_back(std::move(part));
-  return m;
+  return open_quads("two_squares", "panels", "mli",
+                    {{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}}, {{{2, 0, 0}, {2, 0, 1}, {2, 1, 1}, {2, 1, 0}}}});
 }
 
 struct Fixture {
