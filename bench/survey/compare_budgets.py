@@ -3,8 +3,10 @@
 budget (both `--keep curves`, different seeds): per epoch the relative V-intensity difference
 d = I_test / I_ref - 1; since the reference is unbiased and independent, E[d^2] = err^2 + sigma_ref^2,
 so the test budget's true rms error is sqrt(mean(d^2) - mean(sigma_ref^2)) (docs/surveys.md).
-Also prints the quantiles of |d| (they include the reference's own noise) and the calibration of
-the reported sigmas (z = d / sqrt(sigma_ref^2 + sigma_test^2)).
+Also prints the quantiles of |d| (they include the reference's own noise, which bounds them on
+the dark epochs), the calibration of the reported sigmas (z = d / sqrt(sigma_ref^2 + sigma_test^2)),
+and, since that calibration holds, the quantiles of each run's reported sigma: a view of the
+test budget that the reference's noise does not blur.
 Usage: bench/survey/compare_budgets.py REF_DIR TEST_DIR"""
 import csv, glob, math, os, sys
 
@@ -35,3 +37,8 @@ print(f"|d| median {100 * q[n // 2]:.2f}%, 75% {100 * q[3 * n // 4]:.2f}%, 90% {
       f"99% {100 * q[99 * n // 100]:.1f}%; epochs with |d| <= 1%: {sum(x <= 0.01 for x in q) / n:.0%}")
 print(f"z = d / sqrt(sigma_ref^2 + sigma_test^2): rms {math.sqrt(sum(x * x for x in z) / len(z)):.2f}, "
       f"|z| > 3: {sum(abs(x) > 3 for x in z) / len(z):.1%} (Gaussian: 0.3%)")
+for name, col in (("test", 2), ("reference", 1)):
+    s = sorted(r[col] for r in rows)
+    print(f"reported sigma of the {name}: median {100 * s[n // 2]:.2f}%, 75% {100 * s[3 * n // 4]:.2f}%, "
+          f"90% {100 * s[9 * n // 10]:.2f}%, 99% {100 * s[99 * n // 100]:.1f}%; "
+          f"epochs with sigma <= 1%: {sum(x <= 0.01 for x in s) / n:.1%}")
