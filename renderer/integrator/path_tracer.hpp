@@ -11,6 +11,9 @@
 // the radiance of one path, interaction() its shading point, sample_ld_sun()/sample_ld_earth()
 // the next-event estimates; adaptive mode sizes its final pass by Neyman allocation over the
 // parts; export_area_images() splats the samples into the frame images.
+// Files: path_tracer.cpp (set-up, paths, next-event estimation, render()), area_pass.cpp (the
+// passes and the images), facet_importance.cpp (first-pass guesses, control variate),
+// wrinkled_shading.cpp (statistical wrinkles); shared internals in path_tracer_detail.hpp.
 //
 // Settings, defaults and ranges: renderer/integrator/render_settings.hpp.
 #include <memory>
@@ -29,7 +32,7 @@ namespace glint::render {
 
 constexpr double kSunAngularRadiusRad = 0.2666 * kPi / 180.0;
 
-namespace path_tracer_detail {  // defined in path_tracer.cpp
+namespace path_tracer_detail {  // defined in path_tracer_detail.hpp
 struct EpochContext;  // the posed scene and the epoch's lights
 struct Interaction;   // a shaded surface point of a path
 struct Hit;           // an Embree hit: distance, part, triangle, barycentrics
@@ -76,7 +79,7 @@ class PathTracer final : public RenderEngine {
   Spectrum sample_ld_earth(const EpochContext& ctx, const Interaction& it, const Spectrum& beta, const Sample2& u,
                            std::uint64_t& rays) const;
   /// The path-weight factor of a continuation along wi from a point with statistical
-  /// wrinkles (f̄ cos / pdf under one-sample MIS; see path_tracer.cpp).
+  /// wrinkles (f̄ cos / pdf under one-sample MIS; see wrinkled_shading.cpp).
   Spectrum wrinkled_continuation_weight(const EpochContext& ctx, const Interaction& it, const Vec3& wi_l, const Vec3& wi,
                                         bool brdf_sampled) const;
   /// One pass of projected-area sampling (projected_area.hpp): pass.n[part] samples per

@@ -277,7 +277,7 @@ TEST_CASE("Earthshine on a plate facing the full Earth matches a quadrature with
 //   I = ρ/π · o_x · s_x · [(1 − tan b) + R (cot a − tan b)],
 // R the mirror's directional albedo at incidence a. BRDF sampling at B finds the mirror's
 // 0.6°-wide image of the Sun by chance; the continuation toward the Sun's mirror images
-// (path_tracer.cpp, EpochContext::mirrors) finds it on purpose, and must stay unbiased.
+// (path_tracer_detail.hpp, EpochContext::mirrors) finds it on purpose, and must stay unbiased.
 TEST_CASE("mirror-lit Lambertian face: the Sun's image in a mirror lights it as the closed form says", "[render]") {
   auto lib = test_library();
   const Model corner = right_angle_corner("mirror_corner", "mirror", "lambert80");  // A mirror, B Lambertian 0.8

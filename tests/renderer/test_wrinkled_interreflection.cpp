@@ -9,7 +9,7 @@
 // the mirror points that show it to the observer. a = 60°, b = 33°: the observer sits 3° off
 // B's glint of the mirror's beam (the second term, ~80% of I: Sun → mirror → B → observer,
 // found by the continuation toward the Sun's image in the mirror and weighed there by f̄;
-// path_tracer.cpp, wrinkled_continuation_weight) and 3° off B's own glint seen in the mirror
+// wrinkled_shading.cpp, wrinkled_continuation_weight) and 3° off B's own glint seen in the mirror
 // (the third).
 #include <catch2/catch.hpp>
 
