@@ -5,17 +5,21 @@
 #include <cmath>
 
 #include "renderer/integrator/path_tracer_detail.hpp"
+#include "renderer/integrator/reflected_light_guess.hpp"
 #include "renderer/integrator/visible_regions.hpp"
 
 namespace glint::render {
 
 using namespace path_tracer_detail;
 
+
 void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera& cam, const Vec3& obs_dir,
                                       const Vec3& sun_dir, ProjectedArea& area, DirectControlVariate& cv) const {
   // L̂ of a triangle: its unshadowed direct light toward the observer, f · cos θ_i at the Sun's
   // centre for its flat normal, or the mean over its three vertex normals; wrinkled: averaged
-  // over the slope law (a fixed lattice). Only a guess (sampling stays unbiased for any L̂),
+  // over the slope law (a fixed lattice); plus, lit or not, the glints' guessed light on it
+  // (glint_faces.hpp) and, on a glossy facet, what it shows of the sunlit diffuse faces
+  // (reflected_light_guess.hpp). Only a guess (sampling stays unbiased for any L̂),
   // but the closer to the truth, the more evenly the samples carry the intensity. The control
   // variate takes the smooth term's share of the same light (f_smooth · cos θ_i, at the
   // unperturbed normal), per vertex, so it follows the shading across a curved surface, on
@@ -35,6 +39,25 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
   struct Guess {
     double importance = 0.0;
     Spectrum smooth;
+  };
+  // The sunlit diffuse faces, for the guess of what the glossy facets show of them
+  // (reflected_light_guess.hpp).
+  std::vector<LitDiffuseFace> lit_diffuse;
+  for (int p = 0; p < area.parts(); ++p) {
+    const PartBVH& part = scene_.parts()[static_cast<size_t>(p)];
+    const PartTriangles& pt = triangles_[static_cast<size_t>(p)];
+    for (size_t i = 0; i < pt.prim.size(); ++i) {
+      const MaterialInstance& m = materials_[part.triangles[pt.prim[i]].material];
+      if (!m.diffuse) continue;
+      const Vec3 n = posed.rotation(p) * pt.normal[i].cast<double>();
+      const double c = n.dot(sun_dir);
+      if (c > 0.0) lit_diffuse.push_back({centroid(p, pt, i), n, pt.area_m2[i], m.albedo * kInvPi * c});
+    }
+  }
+  auto reflected = [&](const MaterialInstance& m, int p, const PartTriangles& pt, size_t i, const Vec3& ng) {
+    return lit_diffuse.empty() || !(m.specular_albedo > 0.0)
+               ? 0.0
+               : reflected_light_guess(lit_diffuse, centroid(p, pt, i), ng, obs_dir, m.specular_albedo, m.reflected_sigma);
   };
   const auto np = static_cast<size_t>(area.parts());
   std::vector<std::vector<double>> l_hat(np);
@@ -66,7 +89,7 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
         }
       }
       if (ng.dot(sun_dir) <= -sin_sun) {
-        l_hat[static_cast<size_t>(p)][i] = glint_guess;
+        l_hat[static_cast<size_t>(p)][i] = glint_guess + reflected(mat, p, pt, i, ng);
         continue;
       }
       const bool wrinkled = mat.roughness && mat.roughness->rms_slope > 0.0 && wrinkle_mode_ == WrinkleMode::statistical;
@@ -119,7 +142,7 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
           cv_i[static_cast<size_t>(k)] = g.smooth;
         }
       }
-      l_hat_i += glint_guess;
+      l_hat_i += glint_guess + reflected(mat, p, pt, i, ng);
       bool smooth = false;
       for (const Spectrum& s : cv_i)
         for (int b = 0; b < n_bands_; ++b) smooth = smooth || s[b] > 0.0f;

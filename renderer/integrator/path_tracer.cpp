@@ -27,10 +27,21 @@ PathTracer::PathTracer(const Model& model, const MaterialLibrary& library, const
     const double lobe = m.kind == Material::Kind::ashikhmin_shirley ? std::sqrt(m.nu * m.nv) : 0.0;
     const bool isotropic = m.kind != Material::Kind::ashikhmin_shirley || m.nu == m.nv;
     const bool wrinkled = m.roughness && m.roughness->rms_slope > 0.0;
-    double rs = 0.0;
-    if (m.kind == Material::Kind::ashikhmin_shirley)
-      for (int b : bands) rs = std::max(rs, static_cast<double>(m.rs[b]));
-    materials_.push_back({std::move(bxdf), m.roughness, lobe_sample, lobe, isotropic, lobe >= path_tracer_detail::kMirrorLobe && !wrinkled, rs});
+    double rs = 0.0, albedo = 0.0;
+    for (int b : bands) {
+      if (m.kind == Material::Kind::ashikhmin_shirley) {
+        rs = std::max(rs, static_cast<double>(m.rs[b]));
+        albedo = std::max(albedo, static_cast<double>(m.rs[b] + m.rd[b]));
+      } else {
+        albedo = std::max(albedo, static_cast<double>(m.albedo[b]));
+      }
+    }
+    const bool mirror = lobe >= kMirrorLobe && !wrinkled;
+    // the reflected direction's spread per axis: 2 √(1/N + σ_s²) (lobe and wrinkle slopes)
+    const double rms = wrinkled ? m.roughness->rms_slope : 0.0;
+    const double spread = lobe > 0.0 ? 2.0 * std::sqrt(1.0 / lobe + rms * rms) : 0.0;
+    materials_.push_back({std::move(bxdf), m.roughness, lobe_sample, lobe, isotropic, mirror, rs,
+                          !wrinkled && !mirror && rs == 0.0, albedo, spread});
   }
   triangles_ = part_triangles(model);
   collect_mirror_planes();
@@ -92,9 +103,7 @@ void PathTracer::collect_glint_faces() {
   for (const MaterialInstance& m : materials_) {
     glossy.push_back(!m.mirror && m.lobe_exponent > 0.0 && m.specular_albedo > 0.0);
     specular.push_back(m.specular_albedo);
-    // the reflected direction's spread per axis: 2 √(1/N + σ_s²) (lobe and wrinkle slopes)
-    const double rms = m.roughness ? m.roughness->rms_slope : 0.0;
-    sigma.push_back(m.lobe_exponent > 0.0 ? 2.0 * std::sqrt(1.0 / m.lobe_exponent + rms * rms) : 0.0);
+    sigma.push_back(m.reflected_sigma);
   }
   std::vector<std::vector<int>> material_of(triangles_.size());
   for (size_t p = 0; p < triangles_.size(); ++p)

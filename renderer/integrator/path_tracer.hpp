@@ -108,6 +108,9 @@ class PathTracer final : public RenderEngine {
     bool isotropic = true;     // f does not depend on the tangent: any frame about the normal will do
     bool mirror = false;       // near-mirror: lobe ≥ kMirrorLobe and not wrinkled (cover glass, tape)
     double specular_albedo = 0;  // max R_s over bands (Ashikhmin–Shirley), 0 otherwise
+    bool diffuse = false;        // no glossy term, not wrinkled (graphite, paint): lit, a secondary source
+    double albedo = 0;           // max over bands of ρ (Lambert) or R_d + R_s
+    double reflected_sigma = 0;  // the spread of its reflected direction per axis [rad] (lobe and wrinkles)
   };
   RenderSettings settings_;
   Model model_;  // frames the camera (OrthoCamera::fit), as every engine does
