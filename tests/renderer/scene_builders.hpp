@@ -1,5 +1,6 @@
 #pragma once
 // Test helpers: the built-in primitives and a direction from polar angles.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <initializer_list>
@@ -61,6 +62,27 @@ inline Model strip_over_square(const std::string& material = "lambert50") {
   return open_quads("strip over square", "plates", material,
                     {{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}},
                      {{{0, 0, 0.5f}, {0.6f, 0, 0.5f}, {0.6f, 1, 0.5f}, {0, 1, 0.5f}}}});
+}
+
+/// n independent renders (keys 0 … n−1) of one view, band 0: the mean, its standard error from
+/// their scatter, the scatter of one render relative to the mean, and the mean reported
+/// relative σ (honest if scatter_rel and mean_rel_sigma agree).
+struct RepeatedRenders {
+  double mean = 0.0, se = 0.0, scatter_rel = 0.0, mean_rel_sigma = 0.0;
+};
+inline RepeatedRenders repeated_renders(const RenderEngine& engine, const Pose& pose, const ViewGeometry& view, int n) {
+  double s1 = 0.0, s2 = 0.0, rel = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const RenderResult r = engine.render(pose, view, static_cast<std::uint64_t>(k), nullptr);
+    const double x = r.bands[0].intensity_m2;
+    s1 += x, s2 += x * x, rel += r.bands[0].sigma_m2 / x / n;
+  }
+  RepeatedRenders out;
+  out.mean = s1 / n;
+  out.se = std::sqrt(std::max(0.0, s2 / n - out.mean * out.mean) / (n - 1));
+  out.scatter_rel = out.se * std::sqrt(static_cast<double>(n)) / out.mean;
+  out.mean_rel_sigma = rel;
+  return out;
 }
 
 }  // namespace glint::render::test

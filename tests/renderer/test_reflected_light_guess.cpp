@@ -104,23 +104,15 @@ TEST_CASE("reflected light guess: a blurred mirror showing a sunlit bar renders 
   const RenderResult ref = make_path_tracer(scene, lib, s)->render(pose_model(scene), view, 999, nullptr);
   s.spp = 16;
   const auto engine = make_path_tracer(scene, lib, s);
-  const int n = 16;
-  double s1 = 0.0, s2 = 0.0, rel_sigma = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const RenderResult r = engine->render(pose_model(scene), view, static_cast<std::uint64_t>(k), nullptr);
-    const double x = r.bands[0].intensity_m2;
-    s1 += x, s2 += x * x, rel_sigma += r.bands[0].sigma_m2 / x / n;
-  }
-  const double mean = s1 / n, se = std::sqrt(std::max(0.0, s2 / n - mean * mean) / (n - 1));
-  const double scatter = se * std::sqrt(n) / mean;
-  INFO("mean of " << n << " renders at 16 spp " << mean << " +- " << se << " (scatter per render " << scatter
-                  << ", mean reported rel sigma " << rel_sigma << "); 1024 spp " << ref.bands[0].intensity_m2 << " +- "
-                  << ref.bands[0].sigma_m2);
+  const RepeatedRenders rr = repeated_renders(*engine, pose_model(scene), view, 16);
+  INFO("mean of 16 renders at 16 spp " << rr.mean << " +- " << rr.se << " (scatter per render " << rr.scatter_rel
+                  << ", mean reported rel sigma " << rr.mean_rel_sigma << "); 1024 spp " << ref.bands[0].intensity_m2
+                  << " +- " << ref.bands[0].sigma_m2);
   REQUIRE(ref.bands[0].intensity_m2 > 0.0);
-  CHECK(std::abs(mean - ref.bands[0].intensity_m2) <= 4.0 * std::hypot(se, ref.bands[0].sigma_m2));
-  CHECK(scatter < 2.0 * rel_sigma);
-  CHECK(scatter > 0.5 * rel_sigma);
+  CHECK(std::abs(rr.mean - ref.bands[0].intensity_m2) <= 4.0 * std::hypot(rr.se, ref.bands[0].sigma_m2));
+  CHECK(rr.scatter_rel < 2.0 * rr.mean_rel_sigma);
+  CHECK(rr.scatter_rel > 0.5 * rr.mean_rel_sigma);
   // Without the guess the same renders report 1.56% (scatter 2.03%), with it 1.22% (1.14%): the
   // bar's image is on one strip of eight, which then gets its samples.
-  CHECK(rel_sigma < 0.014);
+  CHECK(rr.mean_rel_sigma < 0.014);
 }

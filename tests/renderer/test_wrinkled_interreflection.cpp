@@ -77,21 +77,12 @@ TEST_CASE("wrinkled glossy face lit by a mirror: the render matches the quadratu
   const auto engine = make_path_tracer(corner, lib, s);
   // 16 independent renders: their mean against the quadrature (a wrong weight on either
   // technique at B shows as a bias of the beam term), their reported σ against their scatter.
-  const int n = 16;
-  double s1 = 0.0, s2 = 0.0, rel_sigma = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const RenderResult r = engine->render(pose_model(corner), {sun, obs, std::nullopt}, static_cast<std::uint64_t>(k), nullptr);
-    const double x = r.bands[0].intensity_m2;
-    s1 += x, s2 += x * x, rel_sigma += r.bands[0].sigma_m2 / x / n;
-  }
-  const double mean = s1 / n, se = std::sqrt(std::max(0.0, s2 / n - mean * mean) / (n - 1));
-  INFO("mean of " << n << " renders " << mean << " +- " << se << " (mean reported rel sigma " << rel_sigma
-                  << ", scatter per render " << se * std::sqrt(n) / mean << "); quadrature " << ref << " (direct "
-                  << t_direct << ", mirror beam " << t_beam << ", seen in the mirror " << t_seen << "), rel err "
-                  << mean / ref - 1);
+  const RepeatedRenders rr = repeated_renders(*engine, pose_model(corner), {sun, obs, std::nullopt}, 16);
+  INFO("mean of 16 renders " << rr.mean << " +- " << rr.se << " (mean reported rel sigma " << rr.mean_rel_sigma
+                  << ", scatter per render " << rr.scatter_rel << "); quadrature " << ref << " (direct " << t_direct
+                  << ", mirror beam " << t_beam << ", seen in the mirror " << t_seen << "), rel err " << rr.mean / ref - 1);
   CHECK(t_beam > 0.4 * ref);  // the scene exercises what it is meant to
-  CHECK(std::abs(mean - ref) <= 4.0 * se + 0.003 * ref);
-  const double scatter = se * std::sqrt(n) / mean;
-  CHECK(scatter < 2.0 * rel_sigma);
-  CHECK(scatter > 0.5 * rel_sigma);
+  CHECK(std::abs(rr.mean - ref) <= 4.0 * rr.se + 0.003 * ref);
+  CHECK(rr.scatter_rel < 2.0 * rr.mean_rel_sigma);
+  CHECK(rr.scatter_rel > 0.5 * rr.mean_rel_sigma);
 }
