@@ -12,6 +12,10 @@ namespace glint::render {
 
 using namespace path_tracer_detail;
 
+// The reflected-light guess costs one term per (facing glossy triangle, sunlit diffuse
+// triangle) pair; beyond this many pairs per epoch (the rocket stage has ~5 × 10⁵, ~2 ms) it is
+// left out, so a huge mesh does not spend more on the guess than on its render.
+constexpr size_t kMaxReflectedGuessPairs = size_t{1} << 20;
 
 void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera& cam, const Vec3& obs_dir,
                                       const Vec3& sun_dir, ProjectedArea& area, DirectControlVariate& cv) const {
@@ -54,11 +58,18 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
       if (c > 0.0) lit_diffuse.push_back({centroid(p, pt, i), n, pt.area_m2[i], m.albedo * kInvPi * c});
     }
   }
-  auto reflected = [&](const MaterialInstance& m, int p, const PartTriangles& pt, size_t i, const Vec3& ng) {
-    return lit_diffuse.empty() || !(m.specular_albedo > 0.0)
-               ? 0.0
-               : reflected_light_guess(lit_diffuse, centroid(p, pt, i), ng, obs_dir, m.specular_albedo, m.reflected_sigma);
-  };
+  if (!lit_diffuse.empty()) {
+    size_t glossy_facing = 0;
+    for (int p = 0; p < area.parts(); ++p) {
+      const PartBVH& part = scene_.parts()[static_cast<size_t>(p)];
+      const PartTriangles& pt = triangles_[static_cast<size_t>(p)];
+      for (size_t i = 0; i < pt.prim.size(); ++i)
+        if (materials_[part.triangles[pt.prim[i]].material].specular_albedo > 0.0 &&
+            (posed.rotation(p) * pt.normal[i].cast<double>()).dot(obs_dir) > 0.0)
+          ++glossy_facing;
+    }
+    if (glossy_facing * lit_diffuse.size() > kMaxReflectedGuessPairs) lit_diffuse.clear();
+  }
   const auto np = static_cast<size_t>(area.parts());
   std::vector<std::vector<double>> l_hat(np);
   std::vector<std::vector<DirectControlVariate::VertexValues>> cv_values(np);
@@ -78,18 +89,22 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
       const Vec3 ng = rot * tri.normal_part.cast<double>();
       if (ng.dot(obs_dir) <= 0.0) continue;
       const MaterialInstance& mat = materials_[tri.material];
-      // the glints' light on it (its smooth term at normal incidence, times their guessed
-      // irradiance), lit by the Sun or not
-      double glint_guess = 0.0;
+      const Vec3 x = centroid(p, pt, i);
+      // the light that is not direct, lit by the Sun or not: the glints' on it (its smooth term
+      // at normal incidence, times their guessed irradiance), and on a glossy facet what it
+      // shows of the sunlit diffuse faces
+      double indirect = 0.0;
       if (ctx.glints.size() > 0) {
         const Spectrum f = mat.bxdf->f_smooth(ShadingFrame::from_normal(ng).to_local(obs_dir), Vec3(0, 0, 1));
         if (!f.is_black()) {  // (an all-specular MLI facet has none: skip the faces)
-          const double e = ctx.glints.irradiance_guess(centroid(p, pt, i), ng);
-          for (int b = 0; b < n_bands_; ++b) glint_guess = std::max(glint_guess, static_cast<double>(f[b]) * e);
+          const double e = ctx.glints.irradiance_guess(x, ng);
+          for (int b = 0; b < n_bands_; ++b) indirect = std::max(indirect, static_cast<double>(f[b]) * e);
         }
       }
+      if (mat.specular_albedo > 0.0 && !lit_diffuse.empty())
+        indirect += reflected_light_guess(lit_diffuse, x, ng, obs_dir, mat.specular_albedo, mat.reflected_sigma);
       if (ng.dot(sun_dir) <= -sin_sun) {
-        l_hat[static_cast<size_t>(p)][i] = glint_guess + reflected(mat, p, pt, i, ng);
+        l_hat[static_cast<size_t>(p)][i] = indirect;
         continue;
       }
       const bool wrinkled = mat.roughness && mat.roughness->rms_slope > 0.0 && wrinkle_mode_ == WrinkleMode::statistical;
@@ -142,7 +157,7 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
           cv_i[static_cast<size_t>(k)] = g.smooth;
         }
       }
-      l_hat_i += glint_guess + reflected(mat, p, pt, i, ng);
+      l_hat_i += indirect;
       bool smooth = false;
       for (const Spectrum& s : cv_i)
         for (int b = 0; b < n_bands_; ++b) smooth = smooth || s[b] > 0.0f;
