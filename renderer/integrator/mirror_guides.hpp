@@ -14,6 +14,18 @@
 // smaller cap's uniform one on the intersection, a function of the point and the direction
 // only, so the mixture with BRDF sampling stays unbiased (a drawn direction outside the other
 // cap is a failed sample, which one-sample MIS allows).
+//
+// The cone is round, but a glint lobe is not: lit at grazing incidence a face's reflected
+// directions spread by 2σ_h in the plane of incidence and by only 2σ_h cos θ_sun across it, a
+// thin sheet (1° thick in an 11° cone for the sail base's tape lit at 73°, the Sun → sail base
+// → boom → sail base → observer paths that held 67–95% of the second moment of the survey's
+// worst epochs). So an image that knows its face's lobe draws half its directions from that
+// lobe: a half-vector h from the face's (n·h)^N law about its flat normal, the Sun's centre
+// reflected about h (the Sun's disk, 0.27°, is left to the cone half), kept only inside the
+// face's sphere cap. Its density (N + 1)/(2π) (n·h)^N / (4 s·h) is again a function of the
+// point and the direction only. Where the face looks smaller than the cone, the uniform draw
+// over the face's cap stays alone: the lobe is nearly flat across it, and lobe draws would
+// mostly miss the face.
 #include <array>
 
 #include "renderer/sampling/cone_sampler.hpp"
@@ -25,6 +37,10 @@ struct MirrorImage {
   ConeSampler cone;    ///< directions the face sends on to the Sun
   Vec3 centre;         ///< bounding sphere of the face group [m]
   double radius = 0.0; ///< [m]
+  // The face's glint lobe (lobe_exponent 0: the cone alone).
+  Vec3 normal = Vec3::Zero();  ///< unit face normal
+  Vec3 sun = Vec3::Zero();     ///< unit direction to the Sun's centre
+  double lobe_exponent = 0.0;  ///< N of the face's (n·h)^N half-vector law (its widest material's)
 };
 
 /// The images worth aiming at from one point, with the caps to draw from.
@@ -37,8 +53,9 @@ class VertexMirrors {
   VertexMirrors(const MirrorImage* images, int n, const Vec3& x);
 
   int size() const { return n_; }
-  /// A direction toward image (u0 · size()), uniform in its smaller cap; false if it falls
-  /// outside the other one.
+  /// A direction toward image (u0 · size()): uniform in its smaller cap, or (for an image with
+  /// a lobe, the upper half of u0's remainder) from its lobe; false if it falls outside the
+  /// other cap (the sphere's cap, for a lobe draw) or behind the face.
   bool sample(double u0, double u1, double u2, Vec3& wi) const;
   /// Solid-angle density of sample() at wi (the mean over images of each one's density).
   double pdf(const Vec3& wi) const;
@@ -50,7 +67,12 @@ class VertexMirrors {
     Vec3 other_axis;   // the cap a direction must also lie in
     double other_cos;  // −2: no constraint (the point is inside the bounding sphere)
     double pdf;        // uniform density of the drawn cap
+    Vec3 sphere_axis;  // the face's sphere cap, which a lobe draw must lie in
+    double sphere_cos; // −2: the point is inside the sphere
+    const MirrorImage* image;
+    bool lobe;         // half the draws from the face's lobe
   };
+  static double lobe_pdf(const MirrorImage& m, const Vec3& wi);
   std::array<Cap, kMax> caps_{};
   int n_ = 0;
 };

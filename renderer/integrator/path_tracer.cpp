@@ -59,7 +59,7 @@ void PathTracer::collect_mirror_planes() {
   // face → another surface → observer is the interreflection that BRDF sampling at the other
   // surface finds only by chance. (Glossy wrinkled MLI and Kapton panels were tried too: their
   // cones are ~30° wide and the harness showed no gain.)
-  struct Group { int part; Eigen::Vector3d n; double half_angle, area; Eigen::AlignedBox3d box; std::vector<Eigen::Vector3d> v; };
+  struct Group { int part; Eigen::Vector3d n; double half_angle, area, lobe; Eigen::AlignedBox3d box; std::vector<Eigen::Vector3d> v; };
   std::vector<Group> groups;
   for (size_t p = 0; p < triangles_.size(); ++p) {
     const PartTriangles& pt = triangles_[p];
@@ -75,10 +75,11 @@ void PathTracer::collect_mirror_planes() {
       auto g = std::find_if(groups.begin(), groups.end(),
                             [&](const Group& x) { return x.part == static_cast<int>(p) && x.n.dot(n) > 0.99999; });
       if (g == groups.end()) {
-        groups.push_back({static_cast<int>(p), n, half_angle, 0.0, {}, {}});
+        groups.push_back({static_cast<int>(p), n, half_angle, 0.0, m.lobe_exponent, {}, {}});
         g = groups.end() - 1;
       }
       g->half_angle = std::max(g->half_angle, half_angle), g->area += pt.area_m2[i];
+      g->lobe = std::min(g->lobe, m.lobe_exponent);
       const Eigen::Vector3d p0 = pt.p0[i].cast<double>();
       const Eigen::Vector3d p1 = p0 + pt.e1[i].cast<double>(), p2 = p0 + pt.e2[i].cast<double>();
       for (const Eigen::Vector3d& q : {p0, p1, p2})
@@ -91,7 +92,8 @@ void PathTracer::collect_mirror_planes() {
     double r = 0.0;
     for (const Eigen::Vector3d& q : groups[i].v) r = std::max(r, (q - c).norm());
     // (a hair wider, so a direction at the face's rim is never left outside by rounding)
-    mirror_planes_.push_back({groups[i].part, groups[i].n, groups[i].half_angle, groups[i].area, c, r * (1.0 + 1e-6) + 1e-6});
+    mirror_planes_.push_back({groups[i].part, groups[i].n, groups[i].half_angle, groups[i].area, c, r * (1.0 + 1e-6) + 1e-6,
+                              groups[i].lobe});
   }
 }
 
@@ -328,20 +330,20 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
   // This epoch's mirror images of the Sun: the lit faces that intercept the most sunlight
   // (area × cos incidence), at most kMaxMirrors.
   {
-    struct Lit { double power; Vec3 axis; const MirrorPlane* m; };
+    struct Lit { double power; Vec3 axis, n; const MirrorPlane* m; };
     std::vector<Lit> lit;
     for (const MirrorPlane& m : mirror_planes_) {
       const Vec3 n = posed.rotation(m.part) * m.normal_part;
       const double c = n.dot(sun_dir);
       // A ray along d meets the face and goes on to the Sun if d reflected about n is the
       // Sun's direction: d = s − 2 (s·n) n.
-      if (c > 0.0) lit.push_back({m.area_m2 * c, sun_dir - 2.0 * c * n, &m});
+      if (c > 0.0) lit.push_back({m.area_m2 * c, sun_dir - 2.0 * c * n, n, &m});
     }
     std::stable_sort(lit.begin(), lit.end(), [](const Lit& x, const Lit& y) { return x.power > y.power; });
     for (size_t i = 0; i < lit.size() && i < static_cast<size_t>(kMaxMirrors); ++i)
       ctx.mirrors[static_cast<size_t>(ctx.n_mirrors++)] = {ConeSampler(lit[i].axis, std::cos(lit[i].m->cone_half_angle_rad)),
                                                            posed.body_from_part(lit[i].m->part) * lit[i].m->centre_part,
-                                                           lit[i].m->radius_m};
+                                                           lit[i].m->radius_m, lit[i].n, sun_dir, lit[i].m->lobe_exponent};
   }
   ctx.glints.select(glint_groups_, posed, sun_dir);
 

@@ -129,6 +129,7 @@ class PathTracer final : public RenderEngine {
     double area_m2;
     Eigen::Vector3d centre_part;  // bounding sphere of the group's triangles, part frame [m]
     double radius_m;
+    double lobe_exponent;         // the group's widest lobe (its materials' smallest N)
   };
   std::vector<MirrorPlane> mirror_planes_;
   std::vector<GlintFaceGroup> glint_groups_;  // flat glossy faces: secondary sources seen in mirrors

@@ -112,3 +112,100 @@ TEST_CASE("mirror guides: the density integrates to the draws' success rate and 
     if (imgs.size() == 1) CHECK(inv_pdf / n == Approx(support).epsilon(0.03));  // one image: a uniform density
   }
 }
+
+namespace {
+
+// A face in the plane z = 0 (normal +z) lit by the Sun at incidence θ_sun, seen from the origin
+// through its image's cone (11°, the tape's) and its sphere (radius r, centre at distance d along
+// the cone's axis); lobe N = 1000 (0: the cone alone).
+MirrorImage lobe_image(double incidence_deg, double d, double r, double lobe) {
+  const double t = incidence_deg * kPiT / 180;
+  const Vector3d n(0, 0, 1), s(std::sin(t), 0, std::cos(t));
+  const Vector3d axis = s - 2.0 * s.dot(n) * n;  // the direction of travel that the face sends to the Sun
+  MirrorImage m{ConeSampler(axis, std::cos(11.0 * kPiT / 180)), d * axis, r};
+  m.normal = n, m.sun = s, m.lobe_exponent = lobe;
+  return m;
+}
+
+// The glint a point sees along w in the face: the half-vector law (n·h)^N, h between the Sun
+// and −w — what the lobe draws are for.
+double glint_seen(const MirrorImage& m, const Vector3d& w) {
+  const Vector3d h = (m.sun - w).normalized();
+  const double c = m.normal.dot(h);
+  return w.dot(m.normal) < 0.0 && c > 0.0 ? std::pow(c, 1000.0) : 0.0;
+}
+
+}  // namespace
+
+TEST_CASE("mirror guides: lobe draws have the density pdf() gives", "[render][mirror]") {
+  const Vector3d x = Vector3d::Zero();
+  // outside the sphere (its 19.5° cap holds the 11° cone), and inside it (no cap)
+  for (const MirrorImage& img : {lobe_image(73, 3.0, 1.0, 1000), lobe_image(30, 3.0, 1.0, 1000), lobe_image(73, 0.5, 1.0, 1000)}) {
+    const VertexMirrors vm(&img, 1, x);
+    REQUIRE(vm.size() == 1);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const Vector3d a = img.cone.frame.z;
+    const double cos3 = std::cos(3.0 * kPiT / 180), cos10 = std::cos(10.0 * kPiT / 180);
+    // E[1{w ∈ C} / pdf(w)] over the draws is the solid angle of C wherever pdf > 0 on C
+    const int n = 1000000;
+    double in3 = 0, in10 = 0, ok = 0, ok_in35 = 0;
+    const double cos35 = std::cos(35.0 * kPiT / 180);
+    for (int i = 0; i < n; ++i) {
+      Vector3d w;
+      if (!vm.sample(u(rng), u(rng), u(rng), w)) continue;
+      const double p = vm.pdf(w);
+      REQUIRE(p > 0.0);
+      ok += 1;
+      if (w.dot(a) >= cos3) in3 += 1.0 / p;
+      if (w.dot(a) >= cos10) in10 += 1.0 / p;
+      if (w.dot(a) >= cos35) ok_in35 += 1;
+    }
+    CHECK(in3 / n == Approx(2 * kPiT * (1 - cos3)).epsilon(0.02));
+    CHECK(in10 / n == Approx(2 * kPiT * (1 - cos10)).epsilon(0.02));
+    // ∫ pdf over the 35° cap (uniform points, and the lobe's core by a fine cap of its own) is
+    // the share of draws that land there
+    const int m = 4000000;
+    double int_pdf = 0;
+    for (int i = 0; i < m; ++i) {
+      const bool core = i % 2 == 0;  // half the points in the 3° core, where the lobe peaks
+      const Vector3d w = uniform_cap(rng, a, core ? cos3 : cos35);
+      const double p = vm.pdf(w);
+      if (core) int_pdf += p * 2 * kPiT * (1 - cos3);
+      else if (w.dot(a) < cos3) int_pdf += p * 2 * kPiT * (1 - cos35);
+    }
+    int_pdf /= m / 2;
+    INFO("incidence " << std::acos(img.sun.z()) * 180 / kPiT << ", d " << img.centre.norm() << ": draws in 35° "
+                      << ok_in35 / n << " vs ∫pdf " << int_pdf);
+    CHECK(ok_in35 / n == Approx(int_pdf).epsilon(0.02));
+  }
+}
+
+TEST_CASE("mirror guides: at grazing incidence the lobe draws cut the glint's variance", "[render][mirror]") {
+  // The same integral ∫ glint dω by the cone alone and by the cone + lobe mixture: equal means
+  // (both unbiased), and the mixture's relative variance several times lower at 73° incidence,
+  // where the glint is a sheet 3.5× thinner across the plane of incidence than along it.
+  const Vector3d x = Vector3d::Zero();
+  const MirrorImage with = lobe_image(73, 3.0, 1.0, 1000), without = lobe_image(73, 3.0, 1.0, 0);
+  double mean[2], rel_var[2];
+  int k = 0;
+  for (const MirrorImage& img : {with, without}) {
+    const VertexMirrors vm(&img, 1, x);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const int n = 2000000;
+    double s1 = 0, s2 = 0;
+    for (int i = 0; i < n; ++i) {
+      Vector3d w;
+      if (!vm.sample(u(rng), u(rng), u(rng), w)) continue;
+      const double y = glint_seen(img, w) / vm.pdf(w);
+      s1 += y, s2 += y * y;
+    }
+    mean[k] = s1 / n, rel_var[k] = (s2 / n - mean[k] * mean[k]) / (mean[k] * mean[k]);
+    ++k;
+  }
+  INFO("mean " << mean[0] << " vs " << mean[1] << "; relative variance " << rel_var[0] << " vs " << rel_var[1]);
+  // the cone-only estimate's own standard error is √(rel_var/n) ≈ 0.4%: 2% is > 4σ
+  CHECK(mean[0] == Approx(mean[1]).epsilon(0.02));
+  CHECK(rel_var[1] > 4.0 * rel_var[0]);
+}
