@@ -55,7 +55,12 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
       if (!m.diffuse) continue;
       const Vec3 n = posed.rotation(p) * pt.normal[i].cast<double>();
       const double c = n.dot(sun_dir);
-      if (c > 0.0) lit_diffuse.push_back({centroid(p, pt, i), n, pt.area_m2[i], m.albedo * kInvPi * c});
+      if (c > 0.0) {
+        const Eigen::Isometry3d& to_body = posed.body_from_part(p);
+        lit_diffuse.push_back(lit_diffuse_triangle(to_body * pt.p0[i].cast<double>(), to_body.linear() * pt.e1[i].cast<double>(),
+                                                   to_body.linear() * pt.e2[i].cast<double>(), n, pt.area_m2[i],
+                                                   m.albedo * kInvPi * c));
+      }
     }
   }
   if (!lit_diffuse.empty()) {

@@ -13,8 +13,16 @@
 //
 // The guess: R_s Σ over the faces of L_face · min(1, G(θ) Ω), G the facet's reflected lobe (a
 // Gaussian of per-axis spread sigma about the observer's mirror direction, density per
-// steradian), θ the angle from it to the face's centre, Ω the face's solid angle; no occlusion.
-// Only the samples' spread depends on it: the estimate stays unbiased whatever it says.
+// steradian), θ the angle from it to the face's point nearest the mirror ray, Ω the solid angle
+// of the face's part the lobe covers there; no occlusion. Only the samples' spread depends on
+// it: the estimate stays unbiased whatever it says.
+//
+// Why the nearest point, not the centre: GOES's boom is 16 triangles 14.4 m long and 8 cm wide.
+// The sail base shows the boom's last ~0.4 m (lit by the Sun and by the base's own glint) as a
+// streak along one of its wedges; seen from the wedge, the boom triangles' centres lie 7 m away
+// along the base's normal, ~70° off the mirror direction, so the guess was zero and that wedge
+// had only its area's share of the samples. A face is therefore its long axis (a segment through
+// its centre along its longest edge), and the lobe covers the part of it 4σ·d long.
 #include <vector>
 
 #include <Eigen/Core>
@@ -26,7 +34,15 @@ struct LitDiffuseFace {
   Eigen::Vector3d centre, normal;  ///< [m], unit
   double area_m2 = 0.0;
   double radiance = 0.0;           ///< its direct radiance per unit solar irradiance: ρ/π · cos θ_sun
+  /// Its long axis: centre + t · axis for t in [t_min, t_max] [m] (0, 0: the centre alone).
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  double t_min = 0.0, t_max = 0.0;
 };
+
+/// The face of a triangle (p0, p0 + e1, p0 + e2): its centre, and its long axis along its longest
+/// edge over the vertices' extent.
+LitDiffuseFace lit_diffuse_triangle(const Eigen::Vector3d& p0, const Eigen::Vector3d& e1, const Eigen::Vector3d& e2,
+                                    const Eigen::Vector3d& normal, double area_m2, double radiance);
 
 /// The guess for a facet at x of unit normal n, specular albedo rs and reflected spread sigma
 /// [rad], seen from the unit direction obs_dir (same units as the radiance: per unit irradiance).

@@ -59,6 +59,33 @@ TEST_CASE("reflected light guess: nothing from behind the facet or from a face's
   CHECK(reflected_light_guess({small_face_along(n)}, V3::Zero(), n, obs, 0.0, 0.1) == 0.0);  // not glossy
 }
 
+TEST_CASE("reflected light guess: a long thin face counts where the mirror ray passes it, not at its centre",
+          "[render][importance]") {
+  // A bar 12 m long and 8 cm wide (GOES's boom is 14.4 m × 8 cm) crosses the mirror ray 2 m
+  // from the facet, 5 m from its own centre, which lies 68° off the ray. The lobe covers 4σ·d of
+  // its length there: R_s L G(0) A (4σ·2 m / 12 m) / (2 m)².
+  const V3 n = V3::UnitZ(), obs = V3(std::sin(0.5), 0, std::cos(0.5));
+  const V3 r(-std::sin(0.5), 0, std::cos(0.5)), u = V3::UnitY();
+  const double rs = 0.8, sigma = 0.06, radiance = 0.02, area = 12 * 0.08;
+  const V3 p0 = 2.0 * r - 1.0 * u, e1 = 12.0 * u + 0.0 * r, e2 = 12.0 * u + 0.08 * V3::UnitX();
+  // a triangle with vertices at 2r − u, 2r + 11u, ~2r + 11u: long axis along y through its centre
+  LitDiffuseFace bar = lit_diffuse_triangle(p0, e1, e2, -r, area, radiance);
+  CHECK(std::abs(bar.axis.dot(u)) == Approx(1.0).epsilon(1e-3));
+  CHECK(bar.t_max - bar.t_min == Approx(12.0).epsilon(1e-3));
+  bar.centre = 2.0 * r + 5.0 * u, bar.axis = u, bar.t_min = -6.0, bar.t_max = 6.0;  // exactly as described
+  const double want = rs * radiance * area * (4 * sigma * 2.0 / 12.0) / 4.0 / (2 * M_PI * sigma * sigma);
+  CHECK(reflected_light_guess({bar}, V3::Zero(), n, obs, rs, sigma) == Approx(want).epsilon(1e-9));
+  // its centre alone (what the guess used before): nothing
+  LitDiffuseFace centre_only = bar;
+  centre_only.t_min = centre_only.t_max = 0.0;
+  CHECK(reflected_light_guess({centre_only}, V3::Zero(), n, obs, rs, sigma) < 1e-6 * want);
+  // a ray that has passed the bar already (the bar behind the facet's mirror ray start) gives
+  // the bar's point nearest the facet, never a point behind the ray's start
+  LitDiffuseFace behind = bar;
+  behind.centre = -2.0 * r + 5.0 * u;
+  CHECK(reflected_light_guess({behind}, V3::Zero(), n, obs, rs, sigma) < 1e-6 * want);
+}
+
 namespace {
 
 // A wrinkled glossy plate (z = 0, 2 m × 2 m in 8 strips along x, facing +z) and a thin Lambertian
