@@ -44,8 +44,11 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
     double importance = 0.0;
     Spectrum smooth;
   };
-  // The sunlit diffuse faces, for the guess of what the glossy facets show of them
-  // (reflected_light_guess.hpp).
+  // The diffuse faces lit by the Sun or by the glints of lit glossy faces (their forecast,
+  // glint_faces.hpp), for the guess of what the glossy facets show of them
+  // (reflected_light_guess.hpp). (The glint-lit ones: GOES's array back, turned from the Sun,
+  // lit by the bus's MLI glint and seen in the same MLI, was most of the variance of the
+  // survey's worst epochs once the sail base's were fixed.)
   std::vector<LitDiffuseFace> lit_diffuse;
   for (int p = 0; p < area.parts(); ++p) {
     const PartBVH& part = scene_.parts()[static_cast<size_t>(p)];
@@ -54,12 +57,12 @@ void PathTracer::set_facet_importance(const EpochContext& ctx, const OrthoCamera
       const MaterialInstance& m = materials_[part.triangles[pt.prim[i]].material];
       if (!m.diffuse) continue;
       const Vec3 n = posed.rotation(p) * pt.normal[i].cast<double>();
-      const double c = n.dot(sun_dir);
-      if (c > 0.0) {
+      const double e = std::max(0.0, n.dot(sun_dir)) + (ctx.glints.size() > 0 ? ctx.glints.irradiance_guess(centroid(p, pt, i), n) : 0.0);
+      if (e > 0.0) {
         const Eigen::Isometry3d& to_body = posed.body_from_part(p);
         lit_diffuse.push_back(lit_diffuse_triangle(to_body * pt.p0[i].cast<double>(), to_body.linear() * pt.e1[i].cast<double>(),
                                                    to_body.linear() * pt.e2[i].cast<double>(), n, pt.area_m2[i],
-                                                   m.albedo * kInvPi * c));
+                                                   m.albedo * kInvPi * e));
       }
     }
   }
