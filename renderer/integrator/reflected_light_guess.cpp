@@ -31,8 +31,10 @@ double reflected_light_guess(const std::vector<LitDiffuseFace>& faces, const Eig
   const double inv_2s2 = 1.0 / (2.0 * sigma * sigma), g0 = 1.0 / (2.0 * kPi * sigma * sigma);
   double sum = 0.0;
   for (const LitDiffuseFace& f : faces) {
-    // the point of the face's axis nearest the mirror ray x + s r (s ≥ 0)
+    // the face's lit side toward the facet (the face is planar: its centre decides)
     const Eigen::Vector3d w = f.centre - x;
+    if (!(f.normal.dot(w) < 0.0)) continue;
+    // the point of the face's axis nearest the mirror ray x + s r (s ≥ 0)
     const double b = f.axis.dot(r), du = f.axis.dot(w), e = r.dot(w), den = 1.0 - b * b;
     double t = den > 1e-12 ? (e * b - du) / den : 0.0;
     t = std::clamp(t, f.t_min, f.t_max);
@@ -45,6 +47,7 @@ double reflected_light_guess(const std::vector<LitDiffuseFace>& faces, const Eig
     const double cos_facet = n.dot(d) * inv_d, cos_face = -f.normal.dot(d) * inv_d;
     if (!(cos_facet > 0.0 && cos_face > 0.0)) continue;
     const double theta2 = 2.0 * (1.0 - std::clamp(r.dot(d) * inv_d, -1.0, 1.0));  // θ² near the lobe
+    if (theta2 * inv_2s2 > 30.0) continue;  // beyond ~7.7σ the lobe is < 1e-13 of its peak
     // the part of the face the lobe covers at that distance, 4σ·d along its axis
     const double length = f.t_max - f.t_min;
     const double covered = length > 0.0 ? std::min(1.0, 4.0 * sigma * std::sqrt(d2) / length) : 1.0;
