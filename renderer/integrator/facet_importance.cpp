@@ -13,7 +13,7 @@ namespace glint::render {
 using namespace path_tracer_detail;
 
 // The reflected-light guess costs one term per (facing glossy triangle, sunlit diffuse
-// triangle) pair; beyond this many pairs per epoch (the rocket stage has ~5 × 10⁵, ~2 ms) it is
+// triangle) pair; beyond this many pairs per epoch (the rocket stage has up to ~8 × 10⁵) it is
 // left out, so a huge mesh does not spend more on the guess than on its render.
 constexpr size_t kMaxReflectedGuessPairs = size_t{1} << 20;
 

@@ -54,8 +54,7 @@ bool VertexMirrors::sample(double u0, double u1, double u2, Vec3& wi) const {
     const double sin_h = std::sqrt(std::max(0.0, 1.0 - cos_h * cos_h));
     const SinCos phi = sincos_turns(u2);
     const Vec3 h = ShadingFrame::from_normal(m.normal).from_local(Vec3(sin_h * phi.c, sin_h * phi.s, cos_h));
-    wi = 2.0 * m.sun.dot(h) * h - m.sun;
-    wi = -wi;  // the direction of travel toward the face: reflected about h it is the Sun's
+    wi = m.sun - 2.0 * m.sun.dot(h) * h;  // the direction of travel that h reflects to the Sun
     return wi.dot(m.normal) < 0.0 && wi.dot(c.sphere_axis) >= c.sphere_cos;
   }
   wi = ConeSampler(c.axis, c.cos_max).sample(u1, u2);
