@@ -17,6 +17,7 @@
 //                  [--depth D] [--random N] [--materials real|smooth|lambert] [--quick] [--csv]
 //                  [--modes fixed|adaptive|both] [--wrinkles statistical|explicit]
 //                  [--only-material NAME] [--geometry MODEL:sx,sy,sz:ox,oy,oz]... [--pilot SPP]
+//                  [--trace-paths]
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -33,6 +34,7 @@
 
 #include "bench/bench_flags.hpp"
 #include "renderer/model/articulation.hpp"
+#include "renderer/integrator/path_trace.hpp"
 #include "renderer/integrator/path_tracer.hpp"
 #include "renderer/sampling/hash.hpp"
 #include "renderer/scene/model_source.hpp"
@@ -66,6 +68,7 @@ V3 uniform_dir(std::uint64_t i, std::uint64_t d) {
 }
 double phase_deg(const Geometry& g) { return std::acos(std::clamp(g.sun.dot(g.obs), -1.0, 1.0)) / kDeg; }
 
+bool g_trace_paths = false;  // --trace-paths: split the fixed mode's light by path class (path_trace.hpp)
 std::string g_only_material;  // --only-material: every other material black (where the variance is)
 
 MaterialLibrary library(const std::string& kind, const MaterialLibrary& real) {
@@ -211,6 +214,7 @@ static int run(int argc, char** argv) {
     else if (a == "--pilot") pilot_spp = glint::bench::int_flag(a, next());  // the adaptive mode's first pass (spp)
     else if (a == "--modes") which_modes = next();  // fixed | adaptive | both
     else if (a == "--only-material") g_only_material = next();
+    else if (a == "--trace-paths") g_trace_paths = true;
     else if (a == "--geometry") custom.push_back(next());  // MODEL:sx,sy,sz:ox,oy,oz (body frame), named "custom N"
     else if (a == "--wrinkles") wrinkles = next() == "explicit" ? WrinkleMode::explicit_field : WrinkleMode::statistical;
     else {
@@ -309,12 +313,14 @@ static int run(int argc, char** argv) {
       double se2 = 0, rep2 = 0;
       const auto t0 = Clock::now();
       const std::clock_t c0 = std::clock();
+      path_trace::enable(g_trace_paths && !mode.adaptive());
       for (int k = 0; k < seeds; ++k) {  // epochs 0..seeds-1: independent scrambles
         const auto r = pt.render(pose, view, static_cast<std::uint64_t>(k), nullptr);
         const double e = r.bands[0].intensity_m2 / ref.mean - 1;
         se2 += e * e;
         rep2 += std::pow(r.bands[0].sigma_m2 / ref.mean, 2);
       }
+      path_trace::enable(false);
       const double ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count() / seeds;
       // CPU time of all threads / threads: the wall time on an otherwise idle machine if the
       // threads were busy throughout (the shared machine inflates wall-clock times several-fold)
@@ -336,6 +342,10 @@ static int run(int argc, char** argv) {
         std::printf(" %6.2f %6.2f %5.2f %6.1f %7.1f %7.1f |", 100 * true_rel, 100 * rep_rel, ratio, ms, t1, t1_cpu);
     }
     if (!csv) std::printf("\n");
+    if (g_trace_paths) {  // where this geometry's second moment is (fixed mode, all seeds)
+      path_trace::print(stdout, 8);
+      path_trace::reset();
+    }
     std::fflush(stdout);
     rows.push_back(std::move(row));
   }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "renderer/integrator/path_trace.hpp"
 #include "renderer/integrator/path_tracer_detail.hpp"
 
 namespace glint::render {
@@ -61,7 +62,9 @@ void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& ca
         Spectrum L;
         if (seen) {
           const Hit h{t_expect, static_cast<unsigned>(t.part), pt.prim, pt.b1, pt.b2};
+          path_trace::begin_sample();
           L = li_from_hit(ctx, org, dir, h, ps, rays) * static_cast<float>(pt.weight);
+          path_trace::end_sample(pt.weight * area.area_m2(t.part) / (static_cast<double>(out.n[static_cast<size_t>(t.part)]) * kStreams));
         }
         const Spectrum c = control ? cv.at(t.part, pt) * static_cast<float>(pt.weight) : Spectrum();
         for (int b = 0; b < nb; ++b) {

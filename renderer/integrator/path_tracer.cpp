@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "dynamics/core/error.hpp"
+#include "renderer/integrator/path_trace.hpp"
 #include "renderer/integrator/path_tracer_detail.hpp"
 #include "renderer/integrator/visible_regions.hpp"
 #include "renderer/material/wrinkle_slopes.hpp"
@@ -223,12 +224,15 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
   for (int depth = 0; have_hit; ++depth) {
     Interaction it;
     if (!interaction(ctx, h, org, dir, ps, kWrinklePair + static_cast<std::uint32_t>(depth), it)) break;
+    path_trace::vertex(h.part, it.wrinkles != nullptr);
     const BxDF& bxdf = *it.bxdf;
     const auto base = static_cast<std::uint32_t>(1 + 3 * depth);
 
     // Next-event estimation: the Sun's disk, MIS-weighted against BRDF sampling; Earthshine
     // by next-event estimation only (BRDF-sampled hits on the Earth are not counted).
-    L += sample_ld_sun(ctx, it, beta, ps.get2d(base), rays);
+    const Spectrum ld = sample_ld_sun(ctx, it, beta, ps.get2d(base), rays);
+    L += ld;
+    path_trace::light('N', depth, ld[0]);
     if (ctx.earth) L += sample_ld_earth(ctx, it, beta, ps.get2d(base + 1000), rays);
 
     // The continuation: BRDF sampling, which finds the Sun by chance, or (a share
@@ -243,12 +247,14 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     if (um.x < sh.cones) {
       Vec3 d;
       if (!it.mirrors.sample(um.y, ub.x, ub.y, d)) break;
+      path_trace::technique('c');
       wi_l = it.frame.to_local(d);
       // (at a wrinkled point other normals of the field reflect into it: see below)
       if (!it.wrinkles && !(wi_l->z() > 0.0)) break;
     } else if (um.x < sh.cones + sh.glints) {
       Vec3 d;
       if (!ctx.glints.sample(it.p_off, um.y, ub.x, ub.y, d)) break;
+      path_trace::technique('g');
       wi_l = it.frame.to_local(d);
       if (!it.wrinkles && !(wi_l->z() > 0.0)) break;
     } else {
@@ -271,8 +277,11 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
       if (!(prev_pdf > 0.0) || f.is_black()) break;
       if (last) {
         ++rays;
-        if (!occluded(ctx.scene, it.p_off, wi))
-          L += beta * f * static_cast<float>(wi_l->z() / prev_pdf * ctx.sun_radiance * power_heuristic(prev_pdf, ctx.sun.pdf));
+        if (!occluded(ctx.scene, it.p_off, wi)) {
+          const Spectrum ls = beta * f * static_cast<float>(wi_l->z() / prev_pdf * ctx.sun_radiance * power_heuristic(prev_pdf, ctx.sun.pdf));
+          L += ls;
+          path_trace::light('L', depth, ls[0]);
+        }
         break;
       }
       beta *= f * static_cast<float>(wi_l->z() / prev_pdf);
@@ -282,8 +291,11 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     ++rays;
     have_hit = intersect(ctx.scene, org, dir, h);
     if (!have_hit) {
-      if (!it.wrinkles && ctx.sun.contains(dir))
-        L += beta * static_cast<float>(ctx.sun_radiance * power_heuristic(prev_pdf, ctx.sun.pdf));
+      if (!it.wrinkles && ctx.sun.contains(dir)) {
+        const Spectrum ls = beta * static_cast<float>(ctx.sun_radiance * power_heuristic(prev_pdf, ctx.sun.pdf));
+        L += ls;
+        path_trace::light('S', depth, ls[0]);
+      }
       break;
     }
     if (depth >= kRouletteFromDepth) {  // Russian roulette from the fifth vertex on
