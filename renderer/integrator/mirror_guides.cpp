@@ -16,7 +16,7 @@ VertexMirrors::VertexMirrors(const MirrorImage* images, int n, const Vec3& x) {
     const Vec3 v = m.centre - x;
     const double d2 = v.squaredNorm();
     if (d2 <= m.radius * m.radius) {  // inside the sphere: the face may lie in any direction
-      caps_[static_cast<size_t>(n_++)] = {a, cos_k, a, -2.0, m.cone.pdf, a, -2.0, &m, m.lobe_exponent > 0.0};
+      caps_[static_cast<size_t>(n_++)] = {a, cos_k, a, -2.0, m.cone.pdf, &m, m.lobe_exponent > 0.0};
       continue;
     }
     const double d = std::sqrt(d2);
@@ -26,9 +26,9 @@ VertexMirrors::VertexMirrors(const MirrorImage* images, int n, const Vec3& x) {
     const double sin_k = std::sqrt(std::max(0.0, 1.0 - cos_k * cos_k));
     if (a.dot(axis_b) < cos_b * cos_k - sin_b * sin_k) continue;
     if (cos_b > cos_k)  // the face looks smaller than the cone: draw toward the face
-      caps_[static_cast<size_t>(n_++)] = {axis_b, cos_b, a, cos_k, ConeSampler::uniform_pdf(cos_b), axis_b, cos_b, &m, false};
+      caps_[static_cast<size_t>(n_++)] = {axis_b, cos_b, a, cos_k, ConeSampler::uniform_pdf(cos_b), &m, false};
     else
-      caps_[static_cast<size_t>(n_++)] = {a, cos_k, axis_b, cos_b, m.cone.pdf, axis_b, cos_b, &m, m.lobe_exponent > 0.0};
+      caps_[static_cast<size_t>(n_++)] = {a, cos_k, axis_b, cos_b, m.cone.pdf, &m, m.lobe_exponent > 0.0};
   }
 }
 
@@ -55,7 +55,7 @@ bool VertexMirrors::sample(double u0, double u1, double u2, Vec3& wi) const {
     const SinCos phi = sincos_turns(u2);
     const Vec3 h = ShadingFrame::from_normal(m.normal).from_local(Vec3(sin_h * phi.c, sin_h * phi.s, cos_h));
     wi = m.sun - 2.0 * m.sun.dot(h) * h;  // the direction of travel that h reflects to the Sun
-    return wi.dot(m.normal) < 0.0 && wi.dot(c.sphere_axis) >= c.sphere_cos;
+    return wi.dot(m.normal) < 0.0 && wi.dot(c.other_axis) >= c.other_cos;
   }
   wi = ConeSampler(c.axis, c.cos_max).sample(u1, u2);
   return wi.dot(c.other_axis) >= c.other_cos;
@@ -65,11 +65,9 @@ double VertexMirrors::pdf(const Vec3& wi) const {
   double sum = 0.0;
   for (int k = 0; k < n_; ++k) {
     const Cap& c = caps_[static_cast<size_t>(k)];
-    const double cone = wi.dot(c.axis) >= c.cos_max && wi.dot(c.other_axis) >= c.other_cos ? c.pdf : 0.0;
-    if (c.lobe)
-      sum += 0.5 * cone + (wi.dot(c.sphere_axis) >= c.sphere_cos ? 0.5 * lobe_pdf(*c.image, wi) : 0.0);
-    else
-      sum += cone;
+    if (!(wi.dot(c.other_axis) >= c.other_cos)) continue;  // both draws keep only directions in it
+    const double cone = wi.dot(c.axis) >= c.cos_max ? c.pdf : 0.0;
+    sum += c.lobe ? 0.5 * cone + 0.5 * lobe_pdf(*c.image, wi) : cone;
   }
   return n_ > 0 ? sum / n_ : 0.0;
 }

@@ -64,13 +64,11 @@ class VertexMirrors {
   struct Cap {
     Vec3 axis;         // the cap drawn from
     double cos_max;
-    Vec3 other_axis;   // the cap a direction must also lie in
+    Vec3 other_axis;   // the cap a direction must also lie in (with a lobe: the face's sphere cap)
     double other_cos;  // −2: no constraint (the point is inside the bounding sphere)
     double pdf;        // uniform density of the drawn cap
-    Vec3 sphere_axis;  // the face's sphere cap, which a lobe draw must lie in
-    double sphere_cos; // −2: the point is inside the sphere
     const MirrorImage* image;
-    bool lobe;         // half the draws from the face's lobe
+    bool lobe;         // half the draws from the face's lobe (only where the cone is drawn from)
   };
   static double lobe_pdf(const MirrorImage& m, const Vec3& wi);
   std::array<Cap, kMax> caps_{};
