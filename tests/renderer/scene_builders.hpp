@@ -16,6 +16,17 @@ inline Eigen::Vector3d dir_deg(double theta_deg, double phi_deg) {
   return {std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)};
 }
 
+/// Path-tracer settings of the tests: V band, `spp` samples per pixel at `res`, `depth` bounces.
+inline RenderSettings v_band_settings(int spp, int res, int depth = 4, std::uint64_t seed = 1) {
+  RenderSettings s;
+  s.bands = {"V"};
+  s.spp = spp;
+  s.resolution = res;
+  s.max_depth = depth;
+  s.seed = seed;
+  return s;
+}
+
 /// Appends the quad a b c d (counter-clockwise about its normal) to `part` as two triangles.
 inline void add_quad(Part& part, const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c,
                      const Eigen::Vector3f& d, std::uint16_t material = 0) {

@@ -21,12 +21,7 @@ TEST_CASE("path trace: the classes add up to the estimate and name the path the 
   MaterialLibrary lib;
   lib.add(Material::lambert("lambert50", 0.5));
   const Model corner = right_angle_corner("corner", "lambert50", "lambert50");
-  RenderSettings s;
-  s.bands = {"V"};
-  s.spp = 16;
-  s.resolution = 64;
-  s.max_depth = 4;
-  const auto engine = make_path_tracer(corner, lib, s);
+  const auto engine = make_path_tracer(corner, lib, v_band_settings(16, 64, 4));
   const Eigen::Vector3d sun = Eigen::Vector3d(0.8, 0.3, -0.5).normalized(), obs = Eigen::Vector3d(-0.5, 0.2, 0.84).normalized();
   const Pose pose = pose_model(corner);
 

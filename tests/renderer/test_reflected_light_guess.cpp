@@ -122,12 +122,7 @@ TEST_CASE("reflected light guess: a blurred mirror showing a sunlit bar renders 
   const double a = 60.0 * M_PI / 180, b = 20.0 * M_PI / 180;
   const ViewGeometry view{V3(std::sin(a), 0, -std::cos(a)), V3(-std::sin(b), 0, std::cos(b)), std::nullopt};
 
-  RenderSettings s;
-  s.bands = {"V"};
-  s.resolution = 64;
-  s.max_depth = 2;
-  s.seed = 5;
-  s.spp = 1024;
+  RenderSettings s = v_band_settings(1024, 64, 2, 5);
   const RenderResult ref = make_path_tracer(scene, lib, s)->render(pose_model(scene), view, 999, nullptr);
   s.spp = 16;
   const auto engine = make_path_tracer(scene, lib, s);

@@ -27,15 +27,7 @@ MaterialLibrary test_library() {
   return lib;
 }
 
-RenderSettings settings(int spp, int res, int depth = 4) {
-  RenderSettings s;
-  s.bands = {"V"};
-  s.spp = spp;
-  s.resolution = res;
-  s.max_depth = depth;
-  s.seed = 1;
-  return s;
-}
+RenderSettings settings(int spp, int res, int depth = 4) { return v_band_settings(spp, res, depth); }
 
 double lambert_sphere(double rho, double r, double alpha) {
   return 2.0 / 3.0 * rho * r * r * (std::sin(alpha) + (M_PI - alpha) * std::cos(alpha)) / M_PI;

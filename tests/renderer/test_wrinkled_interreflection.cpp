@@ -68,13 +68,7 @@ TEST_CASE("wrinkled glossy face lit by a mirror: the render matches the quadratu
   const double t_seen = obs.z() * Rb * wrinkle_average(mli, nb, to_mirror, sun, g);
   const double ref = t_direct + t_beam + t_seen;
 
-  RenderSettings s;
-  s.bands = {"V"};
-  s.spp = 16;
-  s.resolution = 64;
-  s.max_depth = 2;
-  s.seed = 3;
-  const auto engine = make_path_tracer(corner, lib, s);
+  const auto engine = make_path_tracer(corner, lib, v_band_settings(16, 64, 2, 3));
   // 16 independent renders: their mean against the quadrature (a wrong weight on either
   // technique at B shows as a bias of the beam term), their reported σ against their scatter.
   const RepeatedRenders rr = repeated_renders(*engine, pose_model(corner), {sun, obs, std::nullopt}, 16);
