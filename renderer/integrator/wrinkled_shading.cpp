@@ -30,6 +30,17 @@ Spectrum wrinkle_averaged_brdf_cos(const Interaction& it, const Vec3& wi, const 
     alpha = kAlpha;
   }
   const double inv_sigma = 1.0 / sigma, g_norm = 1.0 / (2.0 * kPi * sd * sd);
+  // An isotropic BxDF needs only the cosines of wo, wi and their half vector with each normal:
+  // with the three in the field's axes once, a normal costs a few products instead of a frame
+  // (most of a wrinkled path's cost was building the 8 frames).
+  const bool by_cosines = it.isotropic && it.bxdf->isotropic();
+  Vec3 o_a, i_a, h_a;
+  double cos_ih = 0.0;
+  if (by_cosines) {
+    const Vec3 hb = (it.wo + wi).normalized();
+    o_a = it.wrinkle_axes.to_local(it.wo), i_a = it.wrinkle_axes.to_local(wi), h_a = it.wrinkle_axes.to_local(hb);
+    cos_ih = wi.dot(hb);
+  }
   Spectrum sum;
   for (int m = 0; m < points; ++m) {
     double u1 = it.wrinkle_shift.x + static_cast<double>(m) / points;
@@ -48,6 +59,22 @@ Spectrum wrinkle_averaged_brdf_cos(const Interaction& it, const Vec3& wi, const 
     const double du = su - mu_u, dv = sv - mu_v;
     const double g = alpha < 1.0 ? g_norm * std::exp(-(du * du + dv * dv) / (2.0 * sd * sd)) : 0.0;
     const double weight = d / (alpha * d + (1.0 - alpha) * g);
+    if (by_cosines) {
+      // n = (z − su x − sv y)/√(1 + su² + sv²); one facing away from wo falls back to z, as
+      // in Interaction::wrinkle_normal
+      const double inv_len = 1.0 / std::sqrt(1.0 + su * su + sv * sv);
+      double cos_o = (o_a.z() - su * o_a.x() - sv * o_a.y()) * inv_len, cos_i, cos_h;
+      if (cos_o > 0.0) {
+        cos_i = (i_a.z() - su * i_a.x() - sv * i_a.y()) * inv_len;
+        cos_h = (h_a.z() - su * h_a.x() - sv * h_a.y()) * inv_len;
+      } else {
+        cos_o = o_a.z(), cos_i = i_a.z(), cos_h = h_a.z();
+      }
+      if (!(cos_i > 0.0)) continue;
+      const Spectrum f = it.bxdf->f_cosines(cos_o, cos_i, cos_h, cos_ih);
+      if (!f.is_black()) sum += f * static_cast<float>(cos_i * weight);
+      continue;
+    }
     const Vec3 nm = it.wrinkle_normal(su, sv);
     const ShadingFrame fm = it.isotropic ? ShadingFrame::from_normal(nm) : ShadingFrame::from_normal_tangent(nm, it.tangent);
     const Vec3 wi_m = fm.to_local(wi);

@@ -39,8 +39,12 @@ AshikhminShirley::AshikhminShirley(const Spectrum& rd, const Spectrum& rs, doubl
 }
 
 double AshikhminShirley::lobe(const Vec3& h) const {
-  if (int_exponent_ > 0) return pow_uint(h.z(), int_exponent_);
+  if (isotropic_) return isotropic_lobe(h.z());
   return std::pow(h.z(), exponent(h));
+}
+
+double AshikhminShirley::isotropic_lobe(double cos_h) const {
+  return int_exponent_ > 0 ? pow_uint(cos_h, int_exponent_) : std::pow(cos_h, nu_);
 }
 
 double AshikhminShirley::exponent(const Vec3& h) const {
@@ -55,10 +59,23 @@ double AshikhminShirley::half_vector_pdf(const Vec3& h) const {
   return norm_pdf_ * lobe(h);
 }
 
+Spectrum AshikhminShirley::diffuse_term(double cos_o, double cos_i) const {
+  const float g = static_cast<float>((1.0 - pow5(1.0 - 0.5 * cos_o)) * (1.0 - pow5(1.0 - 0.5 * cos_i)));
+  return diffuse_scale_ * g;
+}
+
+Spectrum AshikhminShirley::specular_term(double lobe, double cos_o, double cos_i, double cos_ih) const {
+  const double d = norm_spec_ * lobe / (cos_ih * std::max(cos_o, cos_i));
+  // per-band Fresnel in float (the result is float): one SIMD pass over the lanes
+  const auto df = static_cast<float>(d), schlick = static_cast<float>(pow5(1.0 - cos_ih));
+  Spectrum out;
+  for (int b = 0; b < kMaxBands; ++b) out[b] = df * (rs_[b] + (1.0f - rs_[b]) * schlick);
+  return out;
+}
+
 Spectrum AshikhminShirley::f_diffuse(const Vec3& wo, const Vec3& wi) const {
   if (wo.z() <= 0.0 || wi.z() <= 0.0) return {};
-  const float g = static_cast<float>((1.0 - pow5(1.0 - 0.5 * wo.z())) * (1.0 - pow5(1.0 - 0.5 * wi.z())));
-  return diffuse_scale_ * g;
+  return diffuse_term(wo.z(), wi.z());
 }
 
 Spectrum AshikhminShirley::f_specular(const Vec3& wo, const Vec3& wi) const {
@@ -67,18 +84,18 @@ Spectrum AshikhminShirley::f_specular(const Vec3& wo, const Vec3& wi) const {
   const double len = h.norm();
   if (len == 0.0) return {};
   h /= len;
-  const double kh = wi.dot(h);
-  const double d = norm_spec_ * lobe(h) / (kh * std::max(wo.z(), wi.z()));
-  // per-band Fresnel in float (the result is float): one SIMD pass over the lanes
-  const auto df = static_cast<float>(d), schlick = static_cast<float>(pow5(1.0 - kh));
-  Spectrum out;
-  for (int b = 0; b < kMaxBands; ++b) out[b] = df * (rs_[b] + (1.0f - rs_[b]) * schlick);
-  return out;
+  return specular_term(lobe(h), wo.z(), wi.z(), wi.dot(h));
 }
 
 Spectrum AshikhminShirley::f(const Vec3& wo, const Vec3& wi) const {
   if (!has_diffuse_) return f_specular(wo, wi);
   return f_diffuse(wo, wi) + f_specular(wo, wi);
+}
+
+Spectrum AshikhminShirley::f_cosines(double cos_o, double cos_i, double cos_h, double cos_ih) const {
+  if (cos_o <= 0.0 || cos_i <= 0.0) return {};
+  const Spectrum spec = specular_term(isotropic_lobe(cos_h), cos_o, cos_i, cos_ih);
+  return has_diffuse_ ? diffuse_term(cos_o, cos_i) + spec : spec;
 }
 
 std::optional<Vec3> AshikhminShirley::sample_wi(const Vec3& wo, double uc, double u1, double u2) const {
@@ -140,9 +157,7 @@ Spectrum AshikhminShirley::f_pdf(const Vec3& wo, const Vec3& wi, double& pdf_out
     const double kh = wi.dot(h);  // = wo·h for a reflection half vector
     const double d = lobe(h);
     if (kh > 0.0) {
-      const double spec = norm_spec_ * d / (kh * std::max(wo.z(), wi.z()));
-      const auto sf = static_cast<float>(spec), schlick = static_cast<float>(pow5(1.0 - kh));
-      for (int b = 0; b < kMaxBands; ++b) out[b] += sf * (rs_[b] + (1.0f - rs_[b]) * schlick);
+      out += specular_term(d, wo.z(), wi.z(), kh);
       p_spec = norm_pdf_ * d / (4.0 * kh);
     }
   }

@@ -43,6 +43,15 @@ class BxDF {
   /// is smooth over the Sun's disk and across a facet, so the unshadowed direct light it gives
   /// serves the path tracer as a control variate (direct_control_variate.hpp).
   virtual Spectrum f_smooth(const Vec3&, const Vec3&) const { return {}; }
+  /// Whether f depends on the normal n only through the cosines f_cosines() takes (no
+  /// tangent): then a caller that varies n with wo and wi fixed (the statistical wrinkles'
+  /// average, wrinkled_shading.cpp) skips building a shading frame per normal.
+  virtual bool isotropic() const { return false; }
+  /// f from n·wo, n·wi, n·h and wi·h, h the unit half vector of wo and wi; the same value as
+  /// f() in the frame of that n (to rounding). Only meaningful when isotropic().
+  virtual Spectrum f_cosines(double /*cos_o*/, double /*cos_i*/, double /*cos_h*/, double /*cos_ih*/) const {
+    return {};
+  }
 };
 
 using glint::kPi;

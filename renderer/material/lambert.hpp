@@ -16,6 +16,8 @@ class Lambert final : public BxDF {
   double pdf(const Vec3& wo, const Vec3& wi) const override;
   bool uses_lobe_sample() const override { return false; }
   Spectrum f_smooth(const Vec3& wo, const Vec3& wi) const override { return f(wo, wi); }
+  bool isotropic() const override { return true; }
+  Spectrum f_cosines(double cos_o, double cos_i, double, double) const override;
 
  private:
   Spectrum albedo_;

@@ -5,6 +5,7 @@
 
 #include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
+#include <initializer_list>
 #include <vector>
 
 #include "dynamics/core/error.hpp"
@@ -232,4 +233,32 @@ TEST_CASE("f_pdf equals f and pdf (rel 1e-12)", "[bxdf]") {
       REQUIRE(p == Approx(m->pdf(a, b)).epsilon(1e-12));
       REQUIRE(f[0] == Approx(m->f(a, b)[0]).epsilon(1e-6));
     }
+}
+
+// The cosine form (the wrinkle average's fast path) against f() in the frame of a normal
+// drawn at random: the same BRDF whichever way it is evaluated.
+TEST_CASE("f_cosines equals f in the normal's frame (rel 1e-9)", "[bxdf]") {
+  const AshikhminShirley glossy(Spectrum(0.3f), Spectrum(0.6f), 120, 120);   // integer exponent
+  const AshikhminShirley fractional(Spectrum(0.1f), Spectrum(0.8f), 57.5, 57.5);
+  const AshikhminShirley mirror_like(Spectrum(0.0f), Spectrum(0.9f), 5000, 5000);  // no diffuse term
+  const Lambert lambert(Spectrum(0.5f));
+  REQUIRE_FALSE(AshikhminShirley(Spectrum(0.3f), Spectrum(0.6f), 30, 300).isotropic());
+  int compared = 0;
+  for (const BxDF* m : std::initializer_list<const BxDF*>{&glossy, &fractional, &mirror_like, &lambert}) {
+    REQUIRE(m->isotropic());
+    for (int i = 0; i < 4000; ++i) {
+      const Vec3 n = dir_from(std::acos(2 * uniform(i, 21) - 1), 2 * kPi * uniform(i, 22));
+      const Vec3 wo = dir_from(std::acos(2 * uniform(i, 23) - 1), 2 * kPi * uniform(i, 24));
+      // half the pairs near the specular direction, where the lobe is not negligible
+      Vec3 wi = dir_from(std::acos(2 * uniform(i, 25) - 1), 2 * kPi * uniform(i, 26));
+      if (i % 2) wi = (2 * n.dot(wo) * n - wo + 0.05 * wi).normalized();
+      const ShadingFrame fr = ShadingFrame::from_normal(n);
+      const Spectrum ref = m->f(fr.to_local(wo), fr.to_local(wi));
+      const Vec3 h = (wo + wi).normalized();
+      const Spectrum got = m->f_cosines(n.dot(wo), n.dot(wi), n.dot(h), wi.dot(h));
+      REQUIRE(got[0] == Approx(ref[0]).epsilon(1e-9).margin(1e-300));
+      if (ref[0] > 0) ++compared;
+    }
+  }
+  REQUIRE(compared > 3000);  // most pairs were above both horizons and lit
 }
