@@ -22,8 +22,12 @@ inline int band_index(const std::string& name) {
   return it == n.end() ? -1 : static_cast<int>(it - n.begin());
 }
 
-struct Spectrum {
-  std::array<float, kMaxBands> c{};
+/// Lanes of a Spectrum: kMaxBands rounded up to whole 4-float SIMD registers, so each
+/// operation is three packed instructions instead of a loop with a scalar tail.
+constexpr int kSpectrumLanes = (kMaxBands + 3) / 4 * 4;
+
+struct alignas(16) Spectrum {
+  std::array<float, kSpectrumLanes> c{};
 
   Spectrum() = default;
   explicit Spectrum(float v) { c.fill(v); }
@@ -31,8 +35,8 @@ struct Spectrum {
   float& operator[](int i) { return c[static_cast<size_t>(i)]; }
   float operator[](int i) const { return c[static_cast<size_t>(i)]; }
 
-  Spectrum& operator+=(const Spectrum& o) { for (int i = 0; i < kMaxBands; ++i) c[i] += o.c[i]; return *this; }
-  Spectrum& operator*=(const Spectrum& o) { for (int i = 0; i < kMaxBands; ++i) c[i] *= o.c[i]; return *this; }
+  Spectrum& operator+=(const Spectrum& o) { for (int i = 0; i < kSpectrumLanes; ++i) c[i] += o.c[i]; return *this; }
+  Spectrum& operator*=(const Spectrum& o) { for (int i = 0; i < kSpectrumLanes; ++i) c[i] *= o.c[i]; return *this; }
   Spectrum& operator*=(float s) { for (auto& v : c) v *= s; return *this; }
   friend Spectrum operator+(Spectrum a, const Spectrum& b) { return a += b; }
   friend Spectrum operator*(Spectrum a, const Spectrum& b) { return a *= b; }
