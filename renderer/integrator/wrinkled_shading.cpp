@@ -41,23 +41,26 @@ Spectrum wrinkle_averaged_brdf_cos(const Interaction& it, const Vec3& wi, const 
     o_a = it.wrinkle_axes.to_local(it.wo), i_a = it.wrinkle_axes.to_local(wi), h_a = it.wrinkle_axes.to_local(hb);
     cos_ih = wi.dot(hb);
   }
+  const WrinkleSlopeLaw& law = wrinkle_slope_law();
   Spectrum sum;
   for (int m = 0; m < points; ++m) {
     double u1 = it.wrinkle_shift.x + static_cast<double>(m) / points;
     double u2 = it.wrinkle_shift.y + static_cast<double>((m * generator) % points) / points;
     u1 -= std::floor(u1), u2 -= std::floor(u2);
-    double su, sv;
+    double su, sv, g;
     if (u1 < alpha) {  // from D
-      su = sigma * wrinkle_slope_quantile(u1 / alpha), sv = sigma * wrinkle_slope_quantile(u2);
-    } else {           // from G (Box–Muller)
-      const double r = sd * std::sqrt(-2.0 * std::log(std::max(1e-300, (u1 - alpha) / (1.0 - alpha))));
+      su = sigma * law.quantile(u1 / alpha), sv = sigma * law.quantile(u2);
+      const double du = su - mu_u, dv = sv - mu_v;
+      g = alpha < 1.0 ? g_norm * std::exp(-(du * du + dv * dv) / (2.0 * sd * sd)) : 0.0;
+    } else {           // from G (Box–Muller: the radius from e = the uniform, so G there is g_norm · e)
+      const double e = std::max(1e-300, (u1 - alpha) / (1.0 - alpha));
+      const double r = sd * std::sqrt(-2.0 * std::log(e));
       const SinCos a = sincos_turns(u2);
       su = mu_u + r * a.c, sv = mu_v + r * a.s;
+      g = g_norm * e;
     }
-    const double d = wrinkle_slope_density(su * inv_sigma) * wrinkle_slope_density(sv * inv_sigma) * inv_sigma * inv_sigma;
+    const double d = law.density_at(su * inv_sigma) * law.density_at(sv * inv_sigma) * inv_sigma * inv_sigma;
     if (!(d > 0.0)) continue;
-    const double du = su - mu_u, dv = sv - mu_v;
-    const double g = alpha < 1.0 ? g_norm * std::exp(-(du * du + dv * dv) / (2.0 * sd * sd)) : 0.0;
     const double weight = d / (alpha * d + (1.0 - alpha) * g);
     if (by_cosines) {
       // n = (z − su x − sv y)/√(1 + su² + sv²); one facing away from wo falls back to z, as
