@@ -52,14 +52,19 @@ void EpochGlintFaces::select(const std::vector<GlintFaceGroup>& groups, const Po
     const Eigen::Isometry3d& tf = posed.body_from_part(gr.part);
     Face& f = faces_[static_cast<size_t>(n_++)];
     f.n = lit[i].n;
-    f.p0.clear(), f.e1.clear(), f.e2.clear(), f.cdf.clear();
+    f.p0.clear(), f.e1.clear(), f.e2.clear(), f.cdf.clear(), f.bary1.clear(), f.bary2.clear();
     double acc = 0.0;
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (size_t t = 0; t < gr.p0.size(); ++t) {
       f.p0.push_back(tf * gr.p0[t]);
       f.e1.push_back(tf.linear() * gr.e1[t]);
       f.e2.push_back(tf.linear() * gr.e2[t]);
-      const double a = 0.5 * f.e1.back().cross(f.e2.back()).norm();
+      const Eigen::Vector3d& e1 = f.e1.back();
+      const Eigen::Vector3d& e2 = f.e2.back();
+      const double d00 = e1.dot(e1), d01 = e1.dot(e2), d11 = e2.dot(e2), den = d00 * d11 - d01 * d01;
+      f.bary1.push_back((d11 * e1 - d01 * e2) / den);
+      f.bary2.push_back((d00 * e2 - d01 * e1) / den);
+      const double a = 0.5 * e1.cross(e2).norm();
       acc += a;
       centre += a * (f.p0.back() + (f.e1.back() + f.e2.back()) / 3.0);
       f.cdf.push_back(acc);
@@ -100,13 +105,12 @@ double EpochGlintFaces::pdf(const Eigen::Vector3d& x, const Eigen::Vector3d& wi)
     if (!(t > 0.0)) continue;
     const Eigen::Vector3d y = x + t * wi;
     for (size_t i = 0; i < f.p0.size(); ++i) {
-      // barycentrics of y in triangle i (Möller–Trumbore without the ray: y is on the plane)
+      // barycentrics of y in triangle i (y is on the plane)
       const Eigen::Vector3d w = y - f.p0[i];
-      const double d00 = f.e1[i].dot(f.e1[i]), d01 = f.e1[i].dot(f.e2[i]), d11 = f.e2[i].dot(f.e2[i]);
-      const double d20 = w.dot(f.e1[i]), d21 = w.dot(f.e2[i]);
-      const double den = d00 * d11 - d01 * d01;
-      const double b1 = (d11 * d20 - d01 * d21) / den, b2 = (d00 * d21 - d01 * d20) / den;
-      if (b1 >= 0.0 && b2 >= 0.0 && b1 + b2 <= 1.0) {
+      const double b1 = f.bary1[i].dot(w);
+      if (b1 < 0.0 || b1 > 1.0) continue;
+      const double b2 = f.bary2[i].dot(w);
+      if (b2 >= 0.0 && b1 + b2 <= 1.0) {
         sum += t * t / (f.area_m2 * std::abs(cos_f));
         break;  // triangles of a group do not overlap
       }
