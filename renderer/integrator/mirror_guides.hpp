@@ -71,7 +71,7 @@ class VertexMirrors {
     bool lobe;         // half the draws from the face's lobe (only where the cone is drawn from)
   };
   static double lobe_pdf(const MirrorImage& m, const Vec3& wi);
-  std::array<Cap, kMax> caps_{};
+  std::array<Cap, kMax> caps_;  // only [0, n_) is read: not zeroed, this is built at every vertex
   int n_ = 0;
 };
 
