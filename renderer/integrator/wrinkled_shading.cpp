@@ -32,7 +32,7 @@ Spectrum wrinkle_averaged_brdf_cos(const Interaction& it, const Vec3& wi, const 
   const double inv_sigma = 1.0 / sigma, g_norm = 1.0 / (2.0 * kPi * sd * sd);
   // An isotropic BxDF needs only the cosines of wo, wi and their half vector with each normal:
   // with the three in the field's axes once, a normal costs a few products instead of a frame
-  // (most of a wrinkled path's cost was building the 8 frames).
+  // and two changes of basis.
   const bool by_cosines = it.isotropic && it.bxdf->isotropic();
   Vec3 o_a, i_a, h_a;
   double cos_ih = 0.0;
