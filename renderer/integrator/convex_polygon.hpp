@@ -18,6 +18,16 @@ struct ConvexPolygon {
   std::array<Eigen::Vector2d, kMaxVertices> v;
   int n = 0;
 
+  ConvexPolygon() = default;
+  // Copies carry the n vertices only, not the whole capacity (the cut copies polygons at every
+  // clip; the vertices past n are never read).
+  ConvexPolygon(const ConvexPolygon& o) : n(o.n) { std::copy_n(o.v.begin(), std::max(0, n), v.begin()); }
+  ConvexPolygon& operator=(const ConvexPolygon& o) {
+    n = o.n;
+    std::copy_n(o.v.begin(), std::max(0, n), v.begin());
+    return *this;
+  }
+
   /// Signed area (counter-clockwise positive).
   double area() const {
     double a = 0.0;
