@@ -7,9 +7,15 @@
 #include <string>
 
 #include "renderer/integrator/render_engine.hpp"
+#include "renderer/sampling/hash.hpp"
 #include "renderer/scene/primitives.hpp"
 
 namespace glint::render::test {
+
+/// A reproducible uniform in [0, 1) for draw i of stream d (53 bits of a hash).
+inline double hashed_uniform(std::uint64_t i, std::uint64_t d) {
+  return static_cast<double>(hash_combine(i, d) >> 11) * (1.0 / 9007199254740992.0);
+}
 
 inline Eigen::Vector3d dir_deg(double theta_deg, double phi_deg) {
   const double t = theta_deg * M_PI / 180, p = phi_deg * M_PI / 180;

@@ -13,10 +13,11 @@
 #include "renderer/material/lambert.hpp"
 #include "renderer/material/macro_roughness.hpp"
 #include "renderer/material/material.hpp"
-#include "renderer/sampling/hash.hpp"
 #include "renderer/sampling/sampler.hpp"
+#include "scene_builders.hpp"
 
 using namespace glint::render;
+using glint::render::test::hashed_uniform;
 
 namespace {
 
@@ -24,9 +25,6 @@ Vec3 dir_from(double theta, double phi) {
   return {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
 }
 
-double uniform(std::uint64_t i, std::uint64_t d) {
-  return (hash_combine(i, d) >> 11) * (1.0 / 9007199254740992.0);
-}
 
 // Chi² test (pbrt-v4 style): histogram of sampled directions over (cosθ, φ) cells vs the
 // integral of the pdf over each cell; cells with small expectation are pooled.
@@ -34,7 +32,7 @@ double chi2_p_value(const BxDF& bxdf, const Vec3& wo, int n_samples) {
   const int nt = 16, np = 32, sub = 8;
   std::vector<double> observed(nt * np, 0.0), expected(nt * np, 0.0);
   for (int i = 0; i < n_samples; ++i) {
-    auto s = bxdf.sample(wo, uniform(i, 1), uniform(i, 2), uniform(i, 3));
+    auto s = bxdf.sample(wo, hashed_uniform(i, 1), hashed_uniform(i, 2), hashed_uniform(i, 3));
     if (!s) continue;
     const double ct = std::min(std::max(s->wi.z(), 0.0), 1.0 - 1e-12);
     double phi = std::atan2(s->wi.y(), s->wi.x());
@@ -118,7 +116,7 @@ TEST_CASE("pdf integrates to the fraction of valid samples (±0.5%)", "[bxdf]") 
       integral *= (1.0 / nt) * (2 * kPi / np);
       int valid = 0;
       const int n = 200000;
-      for (int k = 0; k < n; ++k) valid += as.sample(wo, uniform(k, 7), uniform(k, 8), uniform(k, 9)).has_value();
+      for (int k = 0; k < n; ++k) valid += as.sample(wo, hashed_uniform(k, 7), hashed_uniform(k, 8), hashed_uniform(k, 9)).has_value();
       INFO("nu=" << nu << " theta_o=" << theta_o << " ∫pdf=" << integral << " valid=" << double(valid) / n);
       CHECK(integral == Approx(double(valid) / n).epsilon(0.005));
       CHECK(integral <= 1.0 + 0.005);
@@ -129,8 +127,8 @@ TEST_CASE("pdf integrates to the fraction of valid samples (±0.5%)", "[bxdf]") 
 TEST_CASE("Ashikhmin-Shirley is reciprocal (rel 1e-6)", "[bxdf]") {
   AshikhminShirley as(Spectrum(0.4f), Spectrum(0.3f), 30, 300);
   for (int i = 0; i < 1000; ++i) {
-    const Vec3 a = dir_from(std::acos(uniform(i, 1)), 2 * kPi * uniform(i, 2));
-    const Vec3 b = dir_from(std::acos(uniform(i, 3)), 2 * kPi * uniform(i, 4));
+    const Vec3 a = dir_from(std::acos(hashed_uniform(i, 1)), 2 * kPi * hashed_uniform(i, 2));
+    const Vec3 b = dir_from(std::acos(hashed_uniform(i, 3)), 2 * kPi * hashed_uniform(i, 4));
     const double fab = as.f(a, b)[0], fba = as.f(b, a)[0];
     REQUIRE(fab == Approx(fba).epsilon(1e-6));
   }
@@ -226,8 +224,8 @@ TEST_CASE("f_pdf equals f and pdf (rel 1e-12)", "[bxdf]") {
   AshikhminShirley iso(Spectrum(0.0f), Spectrum(0.9f), 500, 500);
   for (const AshikhminShirley* m : {&as, &iso})
     for (int i = 0; i < 2000; ++i) {
-      const Vec3 a = dir_from(std::acos(uniform(i, 11)), 2 * kPi * uniform(i, 12));
-      const Vec3 b = dir_from(std::acos(uniform(i, 13)), 2 * kPi * uniform(i, 14));
+      const Vec3 a = dir_from(std::acos(hashed_uniform(i, 11)), 2 * kPi * hashed_uniform(i, 12));
+      const Vec3 b = dir_from(std::acos(hashed_uniform(i, 13)), 2 * kPi * hashed_uniform(i, 14));
       double p = -1;
       const Spectrum f = m->f_pdf(a, b, p);
       REQUIRE(p == Approx(m->pdf(a, b)).epsilon(1e-12));
@@ -247,10 +245,10 @@ TEST_CASE("f_cosines equals f in the normal's frame (rel 1e-9)", "[bxdf]") {
   for (const BxDF* m : std::initializer_list<const BxDF*>{&glossy, &fractional, &mirror_like, &lambert}) {
     REQUIRE(m->isotropic());
     for (int i = 0; i < 4000; ++i) {
-      const Vec3 n = dir_from(std::acos(2 * uniform(i, 21) - 1), 2 * kPi * uniform(i, 22));
-      const Vec3 wo = dir_from(std::acos(2 * uniform(i, 23) - 1), 2 * kPi * uniform(i, 24));
+      const Vec3 n = dir_from(std::acos(2 * hashed_uniform(i, 21) - 1), 2 * kPi * hashed_uniform(i, 22));
+      const Vec3 wo = dir_from(std::acos(2 * hashed_uniform(i, 23) - 1), 2 * kPi * hashed_uniform(i, 24));
       // half the pairs near the specular direction, where the lobe is not negligible
-      Vec3 wi = dir_from(std::acos(2 * uniform(i, 25) - 1), 2 * kPi * uniform(i, 26));
+      Vec3 wi = dir_from(std::acos(2 * hashed_uniform(i, 25) - 1), 2 * kPi * hashed_uniform(i, 26));
       if (i % 2) wi = (2 * n.dot(wo) * n - wo + 0.05 * wi).normalized();
       const ShadingFrame fr = ShadingFrame::from_normal(n);
       const Spectrum ref = m->f(fr.to_local(wo), fr.to_local(wi));

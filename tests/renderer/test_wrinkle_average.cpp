@@ -10,17 +10,16 @@
 #include "renderer/integrator/path_tracer_detail.hpp"
 #include "renderer/material/ashikhmin_shirley.hpp"
 #include "renderer/material/lambert.hpp"
-#include "renderer/sampling/hash.hpp"
+#include "scene_builders.hpp"
 
 using namespace glint::render;
+using glint::render::test::hashed_uniform;
 using namespace glint::render::path_tracer_detail;
 
 namespace {
 
-double uniform(std::uint64_t i, std::uint64_t d) { return (hash_combine(i, d) >> 11) * (1.0 / 9007199254740992.0); }
-
 Vec3 random_dir(std::uint64_t i, std::uint64_t d) {
-  const double z = 2 * uniform(i, d) - 1, phi = 2 * kPi * uniform(i, d + 1), r = std::sqrt(1 - z * z);
+  const double z = 2 * hashed_uniform(i, d) - 1, phi = 2 * kPi * hashed_uniform(i, d + 1), r = std::sqrt(1 - z * z);
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
@@ -45,7 +44,7 @@ TEST_CASE("wrinkle average: the cosine path equals the frame path (rel 1e-9)", "
       it.wrinkles = &field;
       it.bxdf = m;
       it.lobe_exponent = m == &paint ? 0.0 : 300.0;
-      it.wrinkle_shift = {uniform(i, 7), uniform(i, 8)};
+      it.wrinkle_shift = {hashed_uniform(i, 7), hashed_uniform(i, 8)};
       it.tangent = random_dir(i, 9);
       it.isotropic = true;
       const Spectrum by_cosines = wrinkle_averaged_brdf_cos(it, wi, wi);
