@@ -62,11 +62,13 @@ Spectrum wrinkle_averaged_brdf_cos(const Interaction& it, const Vec3& wi, const 
     const double d = law.density_at(su * inv_sigma) * law.density_at(sv * inv_sigma) * inv_sigma * inv_sigma;
     if (!(d > 0.0)) continue;
     const double weight = d / (alpha * d + (1.0 - alpha) * g);
+    double cos_i;
+    Spectrum f;
     if (by_cosines) {
       // n = (z − su x − sv y)/√(1 + su² + sv²); one facing away from wo falls back to z, as
       // in Interaction::wrinkle_normal
       const double inv_len = 1.0 / std::sqrt(1.0 + su * su + sv * sv);
-      double cos_o = (o_a.z() - su * o_a.x() - sv * o_a.y()) * inv_len, cos_i, cos_h;
+      double cos_o = (o_a.z() - su * o_a.x() - sv * o_a.y()) * inv_len, cos_h;
       if (cos_o > 0.0) {
         cos_i = (i_a.z() - su * i_a.x() - sv * i_a.y()) * inv_len;
         cos_h = (h_a.z() - su * h_a.x() - sv * h_a.y()) * inv_len;
@@ -74,17 +76,16 @@ Spectrum wrinkle_averaged_brdf_cos(const Interaction& it, const Vec3& wi, const 
         cos_o = o_a.z(), cos_i = i_a.z(), cos_h = h_a.z();
       }
       if (!(cos_i > 0.0)) continue;
-      const Spectrum f = it.bxdf->f_cosines(cos_o, cos_i, cos_h, cos_ih);
-      if (!f.is_black()) sum += f * static_cast<float>(cos_i * weight);
-      continue;
+      f = it.bxdf->f_cosines(cos_o, cos_i, cos_h, cos_ih);
+    } else {
+      const Vec3 nm = it.wrinkle_normal(su, sv);
+      const ShadingFrame fm = it.isotropic ? ShadingFrame::from_normal(nm) : ShadingFrame::from_normal_tangent(nm, it.tangent);
+      const Vec3 wi_m = fm.to_local(wi);
+      cos_i = wi_m.z();
+      if (!(cos_i > 0.0)) continue;
+      f = it.bxdf->f(fm.to_local(it.wo), wi_m);
     }
-    const Vec3 nm = it.wrinkle_normal(su, sv);
-    const ShadingFrame fm = it.isotropic ? ShadingFrame::from_normal(nm) : ShadingFrame::from_normal_tangent(nm, it.tangent);
-    const Vec3 wi_m = fm.to_local(wi);
-    if (!(wi_m.z() > 0.0)) continue;
-    const Spectrum f = it.bxdf->f(fm.to_local(it.wo), wi_m);
-    if (f.is_black()) continue;
-    sum += f * static_cast<float>(wi_m.z() * weight);
+    if (!f.is_black()) sum += f * static_cast<float>(cos_i * weight);
   }
   return sum * static_cast<float>(1.0 / points);
 }
