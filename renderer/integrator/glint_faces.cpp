@@ -71,6 +71,11 @@ void EpochGlintFaces::select(const std::vector<GlintFaceGroup>& groups, const Po
     }
     f.area_m2 = acc;
     f.centre = acc > 0.0 ? Eigen::Vector3d(centre / acc) : f.p0[0];
+    double reach = 0.0;
+    for (size_t t = 0; t < f.p0.size(); ++t)
+      for (const Eigen::Vector3d& v : {f.p0[t], Eigen::Vector3d(f.p0[t] + f.e1[t]), Eigen::Vector3d(f.p0[t] + f.e2[t])})
+        reach = std::max(reach, (v - f.centre).norm());
+    f.reach2 = std::pow(reach * (1.0 + 1e-9) + 1e-9, 2);
     const double c = sun_dir.dot(f.n);
     f.mirror_dir = 2.0 * c * f.n - sun_dir;
     f.lit = gr.specular_albedo * c;
@@ -104,6 +109,8 @@ double EpochGlintFaces::pdf(const Eigen::Vector3d& x, const Eigen::Vector3d& wi)
     const double t = f.n.dot(f.p0[0] - x) / cos_f;  // the group is planar: one crossing at most
     if (!(t > 0.0)) continue;
     const Eigen::Vector3d y = x + t * wi;
+    // most crossings of the face's plane are far from the face: one distance rules them out
+    if ((y - f.centre).squaredNorm() > f.reach2) continue;
     for (size_t i = 0; i < f.p0.size(); ++i) {
       // barycentrics of y in triangle i (y is on the plane)
       const Eigen::Vector3d w = y - f.p0[i];

@@ -71,6 +71,7 @@ class EpochGlintFaces {
     std::vector<Eigen::Vector3d> bary1, bary2;
     double area_m2 = 0.0;
     Eigen::Vector3d centre, mirror_dir;       // area-weighted centre; the Sun's direction reflected about n
+    double reach2 = 0.0;                      // squared distance from centre to the farthest vertex, a hair more
     double lit = 0.0;                         // R_s · cos θ_sun
     double sigma = 0.0;                       // the glint direction's spread per axis [rad]
   };
