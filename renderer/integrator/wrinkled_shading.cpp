@@ -43,6 +43,7 @@ Spectrum wrinkle_averaged_brdf_cos(const Interaction& it, const Vec3& wi, const 
   }
   const WrinkleSlopeLaw& law = wrinkle_slope_law();
   Spectrum sum;
+  BxDF::CosineTerms terms;  // by cosines: Σ of the normals' terms, one spectrum at the end
   for (int m = 0; m < points; ++m) {
     double u1 = it.wrinkle_shift.x + static_cast<double>(m) / points;
     double u2 = it.wrinkle_shift.y + static_cast<double>((m * generator) % points) / points;
@@ -62,13 +63,11 @@ Spectrum wrinkle_averaged_brdf_cos(const Interaction& it, const Vec3& wi, const 
     const double d = law.density_at(su * inv_sigma) * law.density_at(sv * inv_sigma) * inv_sigma * inv_sigma;
     if (!(d > 0.0)) continue;
     const double weight = d / (alpha * d + (1.0 - alpha) * g);
-    double cos_i;
-    Spectrum f;
     if (by_cosines) {
       // n = (z − su x − sv y)/√(1 + su² + sv²); one facing away from wo falls back to z, as
       // in Interaction::wrinkle_normal
       const double inv_len = 1.0 / std::sqrt(1.0 + su * su + sv * sv);
-      double cos_o = (o_a.z() - su * o_a.x() - sv * o_a.y()) * inv_len, cos_h;
+      double cos_o = (o_a.z() - su * o_a.x() - sv * o_a.y()) * inv_len, cos_i, cos_h;
       if (cos_o > 0.0) {
         cos_i = (i_a.z() - su * i_a.x() - sv * i_a.y()) * inv_len;
         cos_h = (h_a.z() - su * h_a.x() - sv * h_a.y()) * inv_len;
@@ -76,17 +75,19 @@ Spectrum wrinkle_averaged_brdf_cos(const Interaction& it, const Vec3& wi, const 
         cos_o = o_a.z(), cos_i = i_a.z(), cos_h = h_a.z();
       }
       if (!(cos_i > 0.0)) continue;
-      f = it.bxdf->f_cosines(cos_o, cos_i, cos_h, cos_ih);
+      const BxDF::CosineTerms t = it.bxdf->cosine_terms(cos_o, cos_i, cos_h, cos_ih);
+      terms.specular += t.specular * cos_i * weight, terms.diffuse += t.diffuse * cos_i * weight;
     } else {
       const Vec3 nm = it.wrinkle_normal(su, sv);
       const ShadingFrame fm = it.isotropic ? ShadingFrame::from_normal(nm) : ShadingFrame::from_normal_tangent(nm, it.tangent);
       const Vec3 wi_m = fm.to_local(wi);
-      cos_i = wi_m.z();
+      const double cos_i = wi_m.z();
       if (!(cos_i > 0.0)) continue;
-      f = it.bxdf->f(fm.to_local(it.wo), wi_m);
+      const Spectrum f = it.bxdf->f(fm.to_local(it.wo), wi_m);
+      if (!f.is_black()) sum += f * static_cast<float>(cos_i * weight);
     }
-    if (!f.is_black()) sum += f * static_cast<float>(cos_i * weight);
   }
+  if (by_cosines) sum = it.bxdf->from_cosine_terms(cos_ih, terms);
   return sum * static_cast<float>(1.0 / points);
 }
 

@@ -59,18 +59,25 @@ double AshikhminShirley::half_vector_pdf(const Vec3& h) const {
   return norm_pdf_ * lobe(h);
 }
 
+double AshikhminShirley::diffuse_factor(double cos_o, double cos_i) const {
+  return (1.0 - pow5(1.0 - 0.5 * cos_o)) * (1.0 - pow5(1.0 - 0.5 * cos_i));
+}
+
 Spectrum AshikhminShirley::diffuse_term(double cos_o, double cos_i) const {
-  const float g = static_cast<float>((1.0 - pow5(1.0 - 0.5 * cos_o)) * (1.0 - pow5(1.0 - 0.5 * cos_i)));
-  return diffuse_scale_ * g;
+  return diffuse_scale_ * static_cast<float>(diffuse_factor(cos_o, cos_i));
+}
+
+Spectrum AshikhminShirley::fresnel(double cos_ih) const {
+  // per-band Schlick in float (the result is float): one SIMD pass over the lanes
+  const auto schlick = static_cast<float>(pow5(1.0 - cos_ih));
+  Spectrum out;
+  for (int b = 0; b < kMaxBands; ++b) out[b] = rs_[b] + (1.0f - rs_[b]) * schlick;
+  return out;
 }
 
 Spectrum AshikhminShirley::specular_term(double lobe, double cos_o, double cos_i, double cos_ih) const {
   const double d = norm_spec_ * lobe / (cos_ih * std::max(cos_o, cos_i));
-  // per-band Fresnel in float (the result is float): one SIMD pass over the lanes
-  const auto df = static_cast<float>(d), schlick = static_cast<float>(pow5(1.0 - cos_ih));
-  Spectrum out;
-  for (int b = 0; b < kMaxBands; ++b) out[b] = df * (rs_[b] + (1.0f - rs_[b]) * schlick);
-  return out;
+  return fresnel(cos_ih) * static_cast<float>(d);
 }
 
 Spectrum AshikhminShirley::f_diffuse(const Vec3& wo, const Vec3& wi) const {
@@ -92,10 +99,15 @@ Spectrum AshikhminShirley::f(const Vec3& wo, const Vec3& wi) const {
   return f_diffuse(wo, wi) + f_specular(wo, wi);
 }
 
-Spectrum AshikhminShirley::f_cosines(double cos_o, double cos_i, double cos_h, double cos_ih) const {
+BxDF::CosineTerms AshikhminShirley::cosine_terms(double cos_o, double cos_i, double cos_h, double) const {
   if (cos_o <= 0.0 || cos_i <= 0.0) return {};
-  const Spectrum spec = specular_term(isotropic_lobe(cos_h), cos_o, cos_i, cos_ih);
-  return has_diffuse_ ? diffuse_term(cos_o, cos_i) + spec : spec;
+  // the specular term less its Fresnel factor and 1/(wi·h), which depend on wo and wi only
+  return {norm_spec_ * isotropic_lobe(cos_h) / std::max(cos_o, cos_i), has_diffuse_ ? diffuse_factor(cos_o, cos_i) : 0.0};
+}
+
+Spectrum AshikhminShirley::from_cosine_terms(double cos_ih, const CosineTerms& t) const {
+  const Spectrum spec = fresnel(cos_ih) * static_cast<float>(t.specular / cos_ih);
+  return has_diffuse_ ? diffuse_scale_ * static_cast<float>(t.diffuse) + spec : spec;
 }
 
 std::optional<Vec3> AshikhminShirley::sample_wi(const Vec3& wo, double uc, double u1, double u2) const {

@@ -33,7 +33,8 @@ class AshikhminShirley final : public BxDF {
   }
 
   bool isotropic() const override { return isotropic_; }
-  Spectrum f_cosines(double cos_o, double cos_i, double cos_h, double cos_ih) const override;
+  CosineTerms cosine_terms(double cos_o, double cos_i, double cos_h, double cos_ih) const override;
+  Spectrum from_cosine_terms(double cos_ih, const CosineTerms& terms) const override;
 
   /// The two terms separately (tests check the diffuse albedo's closed form).
   Spectrum f_diffuse(const Vec3& wo, const Vec3& wi) const;
@@ -45,9 +46,11 @@ class AshikhminShirley final : public BxDF {
   double exponent(const Vec3& h) const;         ///< n_u cos²φ_h + n_v sin²φ_h
   double lobe(const Vec3& h) const;             ///< (n·h)^exponent(h)
   double isotropic_lobe(double cos_h) const;    ///< (n·h)^n_u
-  /// The terms from the cosines (f_diffuse, f_specular and f_cosines share them).
+  /// The terms from the cosines (f_diffuse, f_specular and the cosine terms share them).
   Spectrum diffuse_term(double cos_o, double cos_i) const;
   Spectrum specular_term(double lobe, double cos_o, double cos_i, double cos_ih) const;
+  double diffuse_factor(double cos_o, double cos_i) const;             ///< the diffuse term / diffuse_scale_
+  Spectrum fresnel(double cos_ih) const;                               ///< R_s + (1 − R_s)(1 − wi·h)⁵ per band
 
   Spectrum rd_, rs_, diffuse_scale_;  // diffuse_scale_ = 28 R_d (1 − R_s) / (23π)
   double nu_, nv_, norm_spec_, norm_pdf_;

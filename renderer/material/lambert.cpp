@@ -21,10 +21,8 @@ Vec3 sample_cosine_hemisphere(double u1, double u2) {
   return {x, y, std::sqrt(std::max(0.0, 1.0 - x * x - y * y))};
 }
 
-Spectrum Lambert::f(const Vec3& wo, const Vec3& wi) const { return f_cosines(wo.z(), wi.z(), 0.0, 0.0); }
-
-Spectrum Lambert::f_cosines(double cos_o, double cos_i, double, double) const {
-  if (cos_o <= 0.0 || cos_i <= 0.0) return {};
+Spectrum Lambert::f(const Vec3& wo, const Vec3& wi) const {
+  if (wo.z() <= 0.0 || wi.z() <= 0.0) return {};
   return albedo_ * static_cast<float>(kInvPi);
 }
 

@@ -25,7 +25,7 @@ Vec3 random_dir(std::uint64_t i, std::uint64_t d) {
 
 }  // namespace
 
-TEST_CASE("wrinkle average: the cosine path equals the frame path (rel 1e-9)", "[wrinkles]") {
+TEST_CASE("wrinkle average: the cosine path equals the frame path (rel 2e-6)", "[wrinkles]") {
   const AshikhminShirley mli(Spectrum(0.05f), Spectrum(0.8f), 300, 300);
   const AshikhminShirley fractional(Spectrum(0.3f), Spectrum(0.5f), 40.5, 40.5);
   const Lambert paint(Spectrum(0.6f));
@@ -50,7 +50,9 @@ TEST_CASE("wrinkle average: the cosine path equals the frame path (rel 1e-9)", "
       const Spectrum by_cosines = wrinkle_averaged_brdf_cos(it, wi, wi);
       it.isotropic = false;  // a frame per normal, built about the tangent
       const Spectrum by_frames = wrinkle_averaged_brdf_cos(it, wi, wi);
-      REQUIRE(by_cosines[0] == Approx(by_frames[0]).epsilon(1e-9).margin(1e-300));
+      // (the frame path sums 8 float spectra, the cosine path 8 doubles and makes one float
+      // spectrum: they agree to float rounding, a few 1e-7; a wrong cosine is off by far more)
+      REQUIRE(by_cosines[0] == Approx(by_frames[0]).epsilon(2e-6).margin(1e-300));
       if (by_frames[0] > 0) ++lit;
     }
   REQUIRE(lit > 3000);
