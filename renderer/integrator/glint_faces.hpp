@@ -67,7 +67,7 @@ class EpochGlintFaces {
     std::vector<Eigen::Vector3d> p0, e1, e2;  // body frame
     std::vector<double> cdf;                  // cumulative triangle area [m²]
     // per triangle: (b1, b2) of a point y of the plane are bary1 · (y − p0), bary2 · (y − p0)
-    // (pdf() tests every triangle of every face for each direction it weighs)
+    // (pdf() tests the triangles of every face whose plane the direction crosses within reach)
     std::vector<Eigen::Vector3d> bary1, bary2;
     double area_m2 = 0.0;
     Eigen::Vector3d centre, mirror_dir;       // area-weighted centre; the Sun's direction reflected about n

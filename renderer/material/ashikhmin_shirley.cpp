@@ -67,17 +67,20 @@ Spectrum AshikhminShirley::diffuse_term(double cos_o, double cos_i) const {
   return diffuse_scale_ * static_cast<float>(diffuse_factor(cos_o, cos_i));
 }
 
-Spectrum AshikhminShirley::fresnel(double cos_ih) const {
-  // per-band Schlick in float (the result is float): one SIMD pass over the lanes
-  const auto schlick = static_cast<float>(pow5(1.0 - cos_ih));
+double AshikhminShirley::specular_factor(double lobe, double cos_o, double cos_i) const {
+  return norm_spec_ * lobe / std::max(cos_o, cos_i);
+}
+
+Spectrum AshikhminShirley::specular_spectrum(double factor, double cos_ih) const {
+  // per-band Fresnel (Schlick) in float (the result is float): one SIMD pass over the lanes
+  const auto d = static_cast<float>(factor / cos_ih), schlick = static_cast<float>(pow5(1.0 - cos_ih));
   Spectrum out;
-  for (int b = 0; b < kMaxBands; ++b) out[b] = rs_[b] + (1.0f - rs_[b]) * schlick;
+  for (int b = 0; b < kMaxBands; ++b) out[b] = d * (rs_[b] + (1.0f - rs_[b]) * schlick);
   return out;
 }
 
 Spectrum AshikhminShirley::specular_term(double lobe, double cos_o, double cos_i, double cos_ih) const {
-  const double d = norm_spec_ * lobe / (cos_ih * std::max(cos_o, cos_i));
-  return fresnel(cos_ih) * static_cast<float>(d);
+  return specular_spectrum(specular_factor(lobe, cos_o, cos_i), cos_ih);
 }
 
 Spectrum AshikhminShirley::f_diffuse(const Vec3& wo, const Vec3& wi) const {
@@ -101,12 +104,11 @@ Spectrum AshikhminShirley::f(const Vec3& wo, const Vec3& wi) const {
 
 BxDF::CosineTerms AshikhminShirley::cosine_terms(double cos_o, double cos_i, double cos_h, double) const {
   if (cos_o <= 0.0 || cos_i <= 0.0) return {};
-  // the specular term less its Fresnel factor and 1/(wi·h), which depend on wo and wi only
-  return {norm_spec_ * isotropic_lobe(cos_h) / std::max(cos_o, cos_i), has_diffuse_ ? diffuse_factor(cos_o, cos_i) : 0.0};
+  return {specular_factor(isotropic_lobe(cos_h), cos_o, cos_i), has_diffuse_ ? diffuse_factor(cos_o, cos_i) : 0.0};
 }
 
 Spectrum AshikhminShirley::from_cosine_terms(double cos_ih, const CosineTerms& t) const {
-  const Spectrum spec = fresnel(cos_ih) * static_cast<float>(t.specular / cos_ih);
+  const Spectrum spec = specular_spectrum(t.specular, cos_ih);
   return has_diffuse_ ? diffuse_scale_ * static_cast<float>(t.diffuse) + spec : spec;
 }
 

@@ -49,8 +49,10 @@ class AshikhminShirley final : public BxDF {
   /// The terms from the cosines (f_diffuse, f_specular and the cosine terms share them).
   Spectrum diffuse_term(double cos_o, double cos_i) const;
   Spectrum specular_term(double lobe, double cos_o, double cos_i, double cos_ih) const;
-  double diffuse_factor(double cos_o, double cos_i) const;             ///< the diffuse term / diffuse_scale_
-  Spectrum fresnel(double cos_ih) const;                               ///< R_s + (1 − R_s)(1 − wi·h)⁵ per band
+  // The scalar factors of the normal (the cosine terms) and what makes them spectra:
+  double diffuse_factor(double cos_o, double cos_i) const;              ///< the diffuse term / diffuse_scale_
+  double specular_factor(double lobe, double cos_o, double cos_i) const;  ///< the specular term less Fresnel and 1/(wi·h)
+  Spectrum specular_spectrum(double factor, double cos_ih) const;       ///< factor × Fresnel / (wi·h), per band
 
   Spectrum rd_, rs_, diffuse_scale_;  // diffuse_scale_ = 28 R_d (1 − R_s) / (23π)
   double nu_, nv_, norm_spec_, norm_pdf_;

@@ -21,10 +21,7 @@ Vec3 sample_cosine_hemisphere(double u1, double u2) {
   return {x, y, std::sqrt(std::max(0.0, 1.0 - x * x - y * y))};
 }
 
-Spectrum Lambert::f(const Vec3& wo, const Vec3& wi) const {
-  if (wo.z() <= 0.0 || wi.z() <= 0.0) return {};
-  return albedo_ * static_cast<float>(kInvPi);
-}
+Spectrum Lambert::f(const Vec3& wo, const Vec3& wi) const { return f_cosines(wo.z(), wi.z(), 0.0, 0.0); }
 
 std::optional<Vec3> Lambert::sample_wi(const Vec3& wo, double, double u1, double u2) const {
   if (wo.z() <= 0.0) return std::nullopt;
