@@ -170,6 +170,15 @@ TEST_CASE("diffuse term albedo = R_d (1-R_s) [1 - (1 - cos θ_i/2)^5] (rel 1e-4)
   }
 }
 
+TEST_CASE("bit reversal equals the bit-by-bit loop (exact)", "[sampling]") {
+  for (std::uint64_t k = 0; k < 200000; ++k) {
+    const auto x = static_cast<std::uint32_t>(k < 100000 ? k : mix64(k));
+    std::uint32_t r = 0;
+    for (int b = 0; b < 32; ++b) r |= ((x >> b) & 1u) << (31 - b);
+    REQUIRE(reverse_bits32(x) == r);
+  }
+}
+
 TEST_CASE("fast Sobol dimension 1 equals the generator-matrix loop (exact)", "[sampling]") {
   for (std::uint64_t k = 0; k < 200000; ++k) {
     const auto i = static_cast<std::uint32_t>(k < 100000 ? k : mix64(k));
