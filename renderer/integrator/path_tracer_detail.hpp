@@ -34,12 +34,15 @@ constexpr int kBlocks = 8, kPairs = 3;
 constexpr int kStreams = kBlocks * kPairs;  // streams per part; stream r samples block r / kPairs
 constexpr int kChunk = 64;      // samples per parallel task of an area pass
 // Statistical wrinkles: the Sun's direct light at a wrinkled point is averaged over the normals
-// drawn at an 8-point Fibonacci lattice, shifted by the point's own 2D sample (Cranley–
-// Patterson): each lattice point is uniform, so the average is an unbiased estimate of the
-// wrinkle-averaged BRDF (wrinkle_averaged_brdf_cos), and one shadow ray serves all 8. (5, 8
-// and 13 points gave the same true error on the bus glints of bench_variance, 0.05–0.3%;
-// the average is most of a wrinkled path's cost.)
-constexpr int kWrinkleNormals = 8, kWrinkleLatticeGen = 5;
+// drawn at a 5-point Fibonacci lattice (generator 3), shifted by the point's own 2D sample
+// (Cranley–Patterson): each lattice point is uniform, so the average is an unbiased estimate
+// of the wrinkle-averaged BRDF (wrinkle_averaged_brdf_cos), and one shadow ray serves all 5.
+// The lattice's noise shows only where the error is already small: on bench_variance's GOES 8
+// rows, 32 normals instead of 8 left every row above 0.5% true error unchanged, and 5 instead
+// of 8 raise the bright bus glints' error from 0.19% to 0.26% at most. The average is most of
+// a wrinkled path's cost, so 5 normals reach a 1% target with 11% less CPU than 8 did
+// (docs/surveys.md, session 29).
+constexpr int kWrinkleNormals = 5, kWrinkleLatticeGen = 3;
 constexpr std::uint32_t kWrinklePair = 2000;  // sample dimension pair (plus the depth)
 // Russian roulette decides on the vertex after this depth (0 = the first surface), i.e. from
 // the fifth vertex on: never at the default max_depth 4. Survival ∝ the path's throughput is

@@ -118,7 +118,7 @@ double wrinkled_brdf_pdf_proxy(const Interaction& it, const Vec3& wi) {
 // direction met it one time in hundreds with a huge weight (Sun → cover glass → bus →
 // observer, docs/renderer.md). One-sample MIS with fixed weights w_t = c_t p_t / Σ c_k p_k
 // (the BRDF technique's density replaced by wrinkled_brdf_pdf_proxy, which is deterministic):
-// a guided direction weighs f̄ cos / Σ c_k p_k (f̄ by the 8-normal lattice); a BRDF-sampled one
+// a guided direction weighs f̄ cos / Σ c_k p_k (f̄ by the kWrinkleNormals lattice); a BRDF-sampled one
 // f cos · p̃ / (Σ c_k p_k · p(wi | drawn normal)). Each technique is unbiased for its w_t-share
 // and the w_t sum to one, so the estimate is unbiased.
 Spectrum PathTracer::wrinkled_continuation_weight(const EpochContext& ctx, const Interaction& it, const Vec3& wi_l,
