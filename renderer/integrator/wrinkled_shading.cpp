@@ -75,7 +75,7 @@ Spectrum wrinkle_averaged_brdf_cos(const Interaction& it, const Vec3& wi, const 
         cos_o = o_a.z(), cos_i = i_a.z(), cos_h = h_a.z();
       }
       if (!(cos_i > 0.0)) continue;
-      const BxDF::CosineTerms t = it.bxdf->cosine_terms(cos_o, cos_i, cos_h, cos_ih);
+      const BxDF::CosineTerms t = it.bxdf->cosine_terms(cos_o, cos_i, cos_h);
       terms.specular += t.specular * cos_i * weight, terms.diffuse += t.diffuse * cos_i * weight;
     } else {
       const Vec3 nm = it.wrinkle_normal(su, sv);

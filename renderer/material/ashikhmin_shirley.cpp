@@ -102,7 +102,7 @@ Spectrum AshikhminShirley::f(const Vec3& wo, const Vec3& wi) const {
   return f_diffuse(wo, wi) + f_specular(wo, wi);
 }
 
-BxDF::CosineTerms AshikhminShirley::cosine_terms(double cos_o, double cos_i, double cos_h, double) const {
+BxDF::CosineTerms AshikhminShirley::cosine_terms(double cos_o, double cos_i, double cos_h) const {
   if (cos_o <= 0.0 || cos_i <= 0.0) return {};
   return {specular_factor(isotropic_lobe(cos_h), cos_o, cos_i), has_diffuse_ ? diffuse_factor(cos_o, cos_i) : 0.0};
 }

@@ -33,7 +33,7 @@ class AshikhminShirley final : public BxDF {
   }
 
   bool isotropic() const override { return isotropic_; }
-  CosineTerms cosine_terms(double cos_o, double cos_i, double cos_h, double cos_ih) const override;
+  CosineTerms cosine_terms(double cos_o, double cos_i, double cos_h) const override;
   Spectrum from_cosine_terms(double cos_ih, const CosineTerms& terms) const override;
 
   /// The two terms separately (tests check the diffuse albedo's closed form).

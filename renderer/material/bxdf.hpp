@@ -48,20 +48,21 @@ class BxDF {
   /// average, wrinkled_shading.cpp) skips building a shading frame per normal.
   virtual bool isotropic() const { return false; }
   /// An isotropic f from n·wo, n·wi, n·h and wi·h (h the unit half vector of wo and wi) in two
-  /// steps: the scalar terms of the normal, then f = specular · S(wi·h) + diffuse · D with
+  /// steps: the scalar terms of the normal (from the first three; wi·h does not depend on n),
+  /// then f = specular · S(wi·h) + diffuse · D with
   /// spectra S and D that do not depend on n. With wo and wi fixed, as in the wrinkle average,
   /// a sum over normals therefore adds two scalars per normal and makes one spectrum at the
   /// end (the terms are linear in f). Only meaningful when isotropic().
   struct CosineTerms {
     double specular = 0.0, diffuse = 0.0;
   };
-  virtual CosineTerms cosine_terms(double /*cos_o*/, double /*cos_i*/, double /*cos_h*/, double /*cos_ih*/) const {
+  virtual CosineTerms cosine_terms(double /*cos_o*/, double /*cos_i*/, double /*cos_h*/) const {
     return {};
   }
   virtual Spectrum from_cosine_terms(double /*cos_ih*/, const CosineTerms& /*terms*/) const { return {}; }
   /// f in the frame of that n: the same value as f() there (to rounding).
   Spectrum f_cosines(double cos_o, double cos_i, double cos_h, double cos_ih) const {
-    return from_cosine_terms(cos_ih, cosine_terms(cos_o, cos_i, cos_h, cos_ih));
+    return from_cosine_terms(cos_ih, cosine_terms(cos_o, cos_i, cos_h));
   }
 };
 

@@ -17,7 +17,7 @@ class Lambert final : public BxDF {
   bool uses_lobe_sample() const override { return false; }
   Spectrum f_smooth(const Vec3& wo, const Vec3& wi) const override { return f(wo, wi); }
   bool isotropic() const override { return true; }
-  CosineTerms cosine_terms(double cos_o, double cos_i, double, double) const override {
+  CosineTerms cosine_terms(double cos_o, double cos_i, double) const override {
     return {0.0, cos_o > 0.0 && cos_i > 0.0 ? 1.0 : 0.0};
   }
   Spectrum from_cosine_terms(double, const CosineTerms& t) const override {

@@ -50,8 +50,8 @@ TEST_CASE("wrinkle average: the cosine path equals the frame path (rel 2e-6)", "
       const Spectrum by_cosines = wrinkle_averaged_brdf_cos(it, wi, wi);
       it.isotropic = false;  // a frame per normal, built about the tangent
       const Spectrum by_frames = wrinkle_averaged_brdf_cos(it, wi, wi);
-      // (the frame path sums 8 float spectra, the cosine path 8 doubles and makes one float
-      // spectrum: they agree to float rounding, a few 1e-7; a wrong cosine is off by far more)
+      // (the frame path sums the lattice's float spectra, the cosine path its doubles and makes
+      // one float spectrum: they agree to float rounding, a few 1e-7; a wrong cosine is off by far more)
       REQUIRE(by_cosines[0] == Approx(by_frames[0]).epsilon(2e-6).margin(1e-300));
       if (by_frames[0] > 0) ++lit;
     }
