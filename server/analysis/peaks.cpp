@@ -87,11 +87,14 @@ PeakResult extract_peaks(const TimeSeries& s, const PeakOptions& opt) {
     std::vector<double> trial = freqs;
     trial.push_back(*pick);
     SinusoidFit fit = fit_sinusoids(s, trial);
-    // The fit may wander a frequency out of band or onto another: keep the guesses then.
+    // The fit may wander a frequency out of band or onto another: keep the guesses then. Out
+    // of band includes below f_min: a pick at the grid's low edge drifted to a fraction of a
+    // cycle per baseline (trend, with amplitudes of tens of magnitudes) while staying within
+    // 1/T of its guess.
     bool sane = true;
     for (std::size_t j = 0; j < fit.terms.size(); ++j) {
       const double f = fit.terms[j].frequency_hz;
-      if (!(f > 0.0 && f <= 1.02 * f_max) || std::abs(f - trial[j]) > 1.0 / T) sane = false;
+      if (!(f >= 0.98 * f_min && f <= 1.02 * f_max) || std::abs(f - trial[j]) > 1.0 / T) sane = false;
     }
     if (!sane) {
       fit = fit_sinusoids(s, trial, 0);

@@ -206,3 +206,24 @@ TEST_CASE("detrending removes a polynomial exactly", "[analysis]") {
   const TimeSeries d = detrend(s, 2);
   for (double v : d.y) CHECK(std::abs(v) < 1e-10);
 }
+
+TEST_CASE("no peak is reported below one cycle per baseline, however the fit wanders", "[analysis]") {
+  // A partial cycle over the window is trend, not a period. The GLS grid starts at 1/T, but
+  // the iterated fit once moved such an edge pick to 0.08/T with a 63-mag amplitude (a 1-h
+  // GOES 8 survey curve). Slow terms at a few fractions of a cycle, with and without gaps.
+  for (double slow_cycles : {0.2, 0.4, 0.6, 0.8})
+    for (bool gap : {false, true}) {
+      const double hours = 1.0, T_nominal = hours * 3600.0;
+      const std::vector<Component> comps = {{2 * f_phi, 0.5, 0.3}, {slow_cycles / T_nominal, 2.0, 1.0}};
+      const TimeSeries s = synth(comps, 0.02, hours, gap);
+      PeakOptions o;
+      o.stop_at_insignificant = false;
+      const PeakResult r = extract_peaks(s, o);
+      REQUIRE(!r.peaks.empty());
+      for (const auto& p : r.peaks) {
+        INFO("slow " << slow_cycles << " cycles, gap " << gap << ": peak at " << p.frequency_hz * s.baseline_s()
+                     << " cycles per baseline, amplitude " << p.amplitude);
+        CHECK(p.frequency_hz >= 0.98 / s.baseline_s());
+      }
+    }
+}
