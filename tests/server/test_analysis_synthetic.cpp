@@ -1,6 +1,7 @@
 // Frequency analysis on synthetic light curves whose frequencies are known by construction.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -220,6 +221,11 @@ TEST_CASE("no peak is reported below one cycle per baseline, however the fit wan
       o.stop_at_insignificant = false;
       const PeakResult r = extract_peaks(s, o);
       REQUIRE(!r.peaks.empty());
+      // The periodic term is still found, at its frequency and amplitude.
+      const bool found = std::any_of(r.peaks.begin(), r.peaks.end(), [&](const Peak& p) {
+        return std::abs(p.frequency_hz - 2 * f_phi) < 0.2 / s.baseline_s() && std::abs(p.amplitude - 0.5) < 0.05;
+      });
+      CHECK(found);
       for (const auto& p : r.peaks) {
         INFO("slow " << slow_cycles << " cycles, gap " << gap << ": peak at " << p.frequency_hz * s.baseline_s()
                      << " cycles per baseline, amplitude " << p.amplitude);
