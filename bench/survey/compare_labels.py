@@ -7,33 +7,14 @@ histograms of the dominant and second labels over the common curves. For each cu
 dominant label differs it prints both runs' first two peaks (label, f / f_phi, amplitude), so a
 swap of two near-equal peaks can be told from a real change.
 Usage: python3 bench/survey/compare_labels.py RUN_A RUN_B"""
-import collections, glob, json, os, sys
+import collections, sys
+
+from survey_records import load_records, peak_label, ranked_labels, significant
 
 if len(sys.argv) != 3:
     sys.exit(__doc__)
 
-
-def load(folder):
-    out = {}
-    for path in glob.glob(os.path.join(folder, "curves", "curve_*.json")):
-        r = json.load(open(path))
-        out[r["curve"]] = r
-    return out
-
-
-def significant(r):
-    return [p for p in r["peaks"] if p["significant"]]
-
-
-def label(p):
-    return p["label"] if p["label_matched"] else "unmatched"
-
-
-def labels(r, k=3):
-    return [label(p) for p in significant(r)[:k]] + ["none"] * max(0, k - len(significant(r)))
-
-
-a, b = load(sys.argv[1]), load(sys.argv[2])
+a, b = load_records(sys.argv[1]), load_records(sys.argv[2])
 common = sorted(set(a) & set(b))
 if not common:
     sys.exit("no curve is in both runs")
@@ -41,7 +22,7 @@ same_rank = [0, 0, 0]
 same_set = same_f1 = 0
 changed = []
 for c in common:
-    la, lb = labels(a[c]), labels(b[c])
+    la, lb = ranked_labels(a[c], 3), ranked_labels(b[c], 3)
     for k in range(3):
         same_rank[k] += la[k] == lb[k]
     same_set += sorted(la) == sorted(lb)
@@ -59,7 +40,7 @@ print(f"dominant frequency equal to 0.01 f_phi: {same_f1} ({same_f1 / n:.0%})")
 
 
 def peaks(r):
-    return ", ".join(f"{label(p)} {p['frequency_hz'] * r['p_phi_s']:.2f} amp {p['amplitude']:.3f}"
+    return ", ".join(f"{peak_label(p)} {p['frequency_hz'] * r['p_phi_s']:.2f} amp {p['amplitude']:.3f}"
                      for p in significant(r)[:2])
 
 
@@ -67,5 +48,5 @@ for c in changed:
     print(f"curve {c}: A {peaks(a[c])} | B {peaks(b[c])}")
 for rank, name in ((0, "dominant"), (1, "second")):
     for tag, run in (("A", a), ("B", b)):
-        h = collections.Counter(labels(run[c])[rank] for c in common)
+        h = collections.Counter(ranked_labels(run[c], 3)[rank] for c in common)
         print(f"{name} {tag}: " + ", ".join(f"{k} {v}" for k, v in h.most_common()))

@@ -49,10 +49,10 @@ class BxDF {
   virtual bool isotropic() const { return false; }
   /// An isotropic f from n·wo, n·wi, n·h and wi·h (h the unit half vector of wo and wi) in two
   /// steps: the scalar terms of the normal (from the first three; wi·h does not depend on n),
-  /// then f = specular · S(wi·h) + diffuse · D with
-  /// spectra S and D that do not depend on n. With wo and wi fixed, as in the wrinkle average,
-  /// a sum over normals therefore adds two scalars per normal and makes one spectrum at the
-  /// end (the terms are linear in f). Only meaningful when isotropic().
+  /// then f = specular · S(wi·h) + diffuse · D with spectra S and D that do not depend on n.
+  /// With wo and wi fixed, as in the wrinkle average, a sum over normals therefore adds two
+  /// scalars per normal and makes one spectrum at the end (the terms are linear in f). Only
+  /// meaningful when isotropic().
   struct CosineTerms {
     double specular = 0.0, diffuse = 0.0;
   };
