@@ -304,6 +304,13 @@ SurveyCurve survey_curve(const SurveySpec& s, std::size_t index) {
 std::string survey_fingerprint(const SurveySpec& s) {
   nlohmann::json canon = s.source;
   canon["base"] = s.base;
+  // Only what changes a curve or its analysis: rewording the prose of a running survey must
+  // not forbid --resume or merge.
+  for (nlohmann::json* j : {&canon, &canon["base"]})
+    if (j->is_object()) {
+      j->erase("name");
+      j->erase("description");
+    }
   const std::string text = canon.dump();
   std::uint64_t h = 1469598103934665603ULL;
   for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ULL;

@@ -61,8 +61,9 @@ SurveyCurve survey_curve(const SurveySpec& spec, std::size_t index);
 double survey_uniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t draw);
 /// Point i of an N-point Fibonacci lattice on the sphere: (ra_deg in [0, 360), dec_deg).
 std::pair<double, double> fibonacci_direction(std::size_t i, std::size_t n);
-/// Hex SHA-256-free fingerprint of the survey (FNV-1a 64 of the canonical source dump), used
-/// to refuse resuming or merging outputs of a different survey.
+/// Hex fingerprint of the survey (FNV-1a 64 of the canonical source dump without the `name`
+/// and `description` prose of the survey and its base), used to refuse resuming or merging
+/// outputs of a different survey.
 std::string survey_fingerprint(const SurveySpec& spec);
 
 }  // namespace glint::server

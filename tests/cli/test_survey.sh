@@ -76,6 +76,19 @@ sed -i "s|\"base\": {|\"base\": {|" "$tmp/other.json"
 set +e; "$glint" -q survey "$tmp/other.json" --out "$tmp/one" --resume 2> "$tmp/err"; rc=$?; set -e
 [ "$rc" -eq 2 ] && grep -q "different survey" "$tmp/err" || { echo "resume of another survey: rc $rc"; cat "$tmp/err"; exit 1; }
 
+# Rewording the prose (name, description) of a survey is not another survey: an interrupted
+# run resumes under the new wording, its curves identical to the one-process run's.
+python3 - "$survey" "$tmp/reworded.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+s["name"] = "reworded"; s["description"] = "other prose"; s["base"]["description"] = "other prose"
+json.dump(s, open(sys.argv[2], "w"))
+PY
+interrupt KILL "$tmp/reword" > /dev/null
+"$glint" -q survey "$tmp/reworded.json" --out "$tmp/reword" --keep curves --resume
+diff -r "$tmp/one/curves" "$tmp/reword/curves" || { echo "reworded resume: curves differ"; exit 1; }
+diff "$tmp/one/survey.csv" "$tmp/reword/survey.csv" || { echo "reworded resume: survey.csv differs"; exit 1; }
+
 # Bad survey files: exit 2 naming the JSON pointer.
 check_bad() {  # $1 file content, $2 expected text in the error
   echo "$1" > "$tmp/bad.json"
