@@ -1,5 +1,6 @@
 #include "server/analysis/series_csv.hpp"
 
+#include <cmath>
 
 #include "dynamics/core/error.hpp"
 #include "dynamics/time/epoch.hpp"
@@ -26,7 +27,9 @@ CsvCurve read_series_csv(const std::string& path, const std::string& band) {
   const std::size_t mag_col = csv.column("mag_" + c.band), sigma_col = csv.column("mag_" + c.band + "_sigma");
   if (mag_col == none) throw InputError(ErrorCode::missing_field, where, "no column mag_" + c.band);
   std::optional<Epoch> t0;
+  const std::string sigma_name = "mag_" + c.band + "_sigma";
   bool all_sigma = sigma_col != none;
+  if (!all_sigma) c.unweighted_because = "no " + sigma_name + " column";
   std::vector<double> sig;
   std::vector<std::string> cells;
   while (csv.next(cells)) {
@@ -46,19 +49,23 @@ CsvCurve read_series_csv(const std::string& path, const std::string& band) {
     }
     c.series.t_s.push_back(t);
     c.series.y.push_back(parse_csv_number(cells[mag_col], at + ", mag_" + c.band));
-    if (all_sigma) {
-      if (cells[sigma_col].empty()) all_sigma = false;
-      else sig.push_back(parse_csv_number(cells[sigma_col], at + ", mag_" + c.band + "_sigma"));
+    if (sigma_col != none && !cells[sigma_col].empty()) {
+      const double v = parse_csv_number(cells[sigma_col], at + ", " + sigma_name);
+      if (!(v >= 0.0) || !std::isfinite(v))
+        throw InputError(ErrorCode::invalid_value, at + ", " + sigma_name, "expected a finite 1-sigma error >= 0, found " + cells[sigma_col]);
+      if (all_sigma && v == 0.0) {  // an infinite weight
+        all_sigma = false;
+        c.unweighted_because = at + " has " + sigma_name + " 0";
+      }
+      sig.push_back(v);
+    } else if (all_sigma) {
+      all_sigma = false;
+      c.unweighted_because = at + " has no " + sigma_name;
     }
     if (phi_col != none && !c.p_phi_s && !cells[phi_col].empty()) c.p_phi_s = parse_csv_number(cells[phi_col], at + ", p_phi_s");
     if (psi_col != none && !c.p_psi_s && !cells[psi_col].empty()) c.p_psi_s = parse_csv_number(cells[psi_col], at + ", p_psi_s");
   }
-  // Errors are used only if every sample has a positive one (a zero sigma would be infinite weight).
-  if (all_sigma && sig.size() == c.series.size()) {
-    bool positive = true;
-    for (double v : sig) positive = positive && v > 0.0;
-    if (positive) c.series.sigma = std::move(sig);
-  }
+  if (all_sigma) c.series.sigma = std::move(sig);
   check_series(c.series, path.c_str());
   return c;
 }

@@ -28,7 +28,10 @@ void print_table(const analysis::CurveAnalysis& a, const analysis::CsvCurve& c) 
   std::printf("%s: %zu samples in band %s (%zu rows without a value skipped), baseline %.1f s, cadence %.3g s%s\n",
               "light curve", a.samples, c.band.c_str(), c.skipped, a.baseline_s, a.cadence_s,
               a.even ? ", evenly sampled" : ", uneven sampling");
-  std::printf("resolution 1/T = %.4g Hz; quantity %s\n", a.result.resolution_hz, a.quantity.c_str());
+  const std::string weights =
+      c.series.weighted() ? "1/sigma^2 from mag_" + c.band + "_sigma" : "none (" + c.unweighted_because + ")";
+  std::printf("resolution 1/T = %.4g Hz; quantity %s; weights %s\n", a.result.resolution_hz, a.quantity.c_str(),
+              weights.c_str());
   if (!a.significant()) std::printf("no significant peak (FAP of the highest peak above the threshold)\n");
   std::printf("%4s %12s %10s %10s %9s %10s %9s %10s  %-16s %s\n", "rank", "f_hz", "f_sigma_hz", "period_s", "period_min",
               "amplitude", "power", "fap", "label", "note");
@@ -79,7 +82,10 @@ Command add_analyze_command(CLI::App& app, const GlobalOptions& global) {
   auto run = [o, &global]() {
     (void)global;
     analysis::CsvCurve c = analysis::read_series_csv(o->csv, o->band);
-    if (o->weights == "none") c.series.sigma.clear();
+    if (o->weights == "none" && c.series.weighted()) {
+      c.series.sigma.clear();
+      c.unweighted_because = "--weights none";
+    }
     analysis::AnalysisOptions ao;
     ao.quantity = o->quantity;
     ao.detrend_order = o->detrend;
@@ -109,6 +115,8 @@ Command add_analyze_command(CLI::App& app, const GlobalOptions& global) {
       j["band"] = c.band;
       j["rows"] = c.rows;
       j["rows_skipped"] = c.skipped;
+      j["weighted"] = c.series.weighted();
+      if (!c.series.weighted()) j["unweighted_because"] = c.unweighted_because;
       if (!png_periodogram.empty()) j["plots"] = {{"periodogram", png_periodogram}, {"folded", png_folded}};
       std::cout << j.dump(2) << "\n";
     } else {

@@ -29,6 +29,7 @@ import json, sys
 j = json.load(open(sys.argv[1]))
 p = j["peaks"][0]
 assert j["rows_skipped"] == 30, j["rows_skipped"]
+assert j["weighted"] is True and "unweighted_because" not in j, j  # every row with a value has a sigma
 assert abs(p["frequency_hz"] - 2/422.4) < 0.5/3600, p
 assert p["label"]["text"] == "2f_phi" and p["fap"] < 1e-6, p
 PY
@@ -45,6 +46,21 @@ printf 't_s,mag_V\n0,12\n10,12.5\n' > "$tmp/two.csv";   expect_rc2 "$tmp/two.csv
 printf 't_s,mag_V\n0,12\n10,x\n' > "$tmp/cell.csv";     expect_rc2 "$tmp/cell.csv" "line 3, mag_V"
 printf 't_s,mag_V\n0,12\n0,12\n' > "$tmp/dup.csv";      expect_rc2 "$tmp/dup.csv" "increase strictly"
 : > "$tmp/empty.csv";                                   expect_rc2 "$tmp/empty.csv" "empty file"
+# Errors: a negative or infinite sigma is bad input; a zero or missing one makes the fit
+# unweighted, and the output says which row did it.
+sig_curve() {  # $1 file, $2 sigma of the second row
+  { echo "t_s,mag_V,mag_V_sigma"; for i in $(seq 0 19); do s=0.02; [ "$i" -eq 1 ] && s="$2"; echo "$((i*10)),$((12 + i % 3)),$s"; done; } > "$1"
+}
+sig_curve "$tmp/negsig.csv" -0.1; expect_rc2 "$tmp/negsig.csv" "line 3, mag_V_sigma: expected a finite 1-sigma error >= 0"
+sig_curve "$tmp/infsig.csv" inf;  expect_rc2 "$tmp/infsig.csv" "line 3, mag_V_sigma"
+sig_curve "$tmp/zerosig.csv" 0
+"$glint" analyze "$tmp/zerosig.csv" --no-plots > "$tmp/table"
+grep -q "weights none (.*line 3 has mag_V_sigma 0)" "$tmp/table" || { echo "zero sigma not reported"; cat "$tmp/table"; exit 1; }
+sig_curve "$tmp/nosig.csv" ""
+"$glint" analyze "$tmp/nosig.csv" --no-plots --format json | grep -q '"unweighted_because": ".*line 3 has no mag_V_sigma"' \
+  || { echo "missing sigma not reported"; exit 1; }
+"$glint" analyze "$tmp/curve.csv" --no-plots --weights none | grep -q "weights none (--weights none)" \
+  || { echo "--weights none not reported"; exit 1; }
 { echo "t_s,mag_V"; for i in $(seq 0 99); do echo "$((i*10)),12.25"; done; } > "$tmp/const.csv"
 "$glint" analyze "$tmp/const.csv" > "$tmp/table"
 grep -q "no significant peak" "$tmp/table" || { echo "constant curve"; cat "$tmp/table"; exit 1; }
