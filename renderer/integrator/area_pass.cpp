@@ -12,7 +12,8 @@ namespace glint::render {
 using namespace path_tracer_detail;
 
 void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& cam, const ProjectedArea& area,
-                                  const DirectControlVariate& cv, SampleKey sample_key, int pass, AreaPass& out) const {
+                                  const DirectControlVariate& cv, const MirrorFootprints& footprints, SampleKey sample_key,
+                                  int pass, AreaPass& out) const {
   const int nb = n_bands_, np = area.parts();
   struct Task {
     int part, rep;
@@ -45,11 +46,29 @@ void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& ca
           hash_combine(PixelSampler::pixel_key(settings_.seed, sample_key, stream), static_cast<std::uint64_t>(pass));
       double* acc = &task_sum[ti * static_cast<size_t>(nb) * 2];
       const bool control = cv.active(t.part);
+      const double beta = footprints.share(t.part);
       std::uint64_t rays = 0;
       for (std::uint32_t j = t.j0; j < t.j1; ++j) {
         const PixelSampler ps(key, j);
         const Sample2 u = ps.get2d(0);
-        const ProjectedArea::Point pt = area.sample(t.part, (block + u.x) * (1.0 / kBlocks), u.y);
+        const double v = (block + u.x) * (1.0 / kBlocks);
+        ProjectedArea::Point pt;
+        bool on_footprint = false, aim_mirrors = false;
+        if (!(beta > 0.0)) {
+          pt = area.sample(t.part, v, u.y);
+        } else {  // the mixture with the mirror footprints (mirror_footprints.hpp)
+          if (v < beta) {
+            unsigned tri;
+            Eigen::Vector2d b;
+            aim_mirrors = footprints.sample(t.part, v / beta, u.y, tri, b);
+            pt = area.point_at(t.part, tri, b);
+            on_footprint = true;
+          } else {
+            pt = area.sample(t.part, (v - beta) / (1.0 - beta), u.y);
+          }
+          pt.weight = 1.0 / ((1.0 - beta) / area.base_weight(t.part, pt.tri) +
+                             beta * area.area_m2(t.part) * footprints.pdf(t.part, pt.tri, pt.bary));
+        }
         // The sample counts only if its point is the first surface the observer sees there:
         // nothing nearer than it (less a tolerance for coplanar faces). Then the point itself
         // is the first hit, and an occlusion query (any hit, early out) does. On an exactly
@@ -57,13 +76,15 @@ void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& ca
         // it would still find: the float rounding of the cut's edges, ~1e-7 of the area).
         double t_expect = cam.depth_m - pt.x_body.dot(cam.w);
         bool seen = true;
-        if (!pt.seen) seen = seen_first(ctx.scene, cam, pt.x_body, t_expect), ++rays;
+        if (pt.hidden) seen = false;
+        else if (!pt.seen) seen = seen_first(ctx.scene, cam, pt.x_body, t_expect), ++rays;
         const Vec3 org = pt.x_body + cam.w * t_expect;
         Spectrum L;
         if (seen) {
           const Hit h{t_expect, static_cast<unsigned>(t.part), pt.prim, pt.b1, pt.b2};
           path_trace::begin_sample();
-          L = li_from_hit(ctx, org, dir, h, ps, rays) * static_cast<float>(pt.weight);
+          if (on_footprint) path_trace::technique('f');
+          L = li_from_hit(ctx, org, dir, h, ps, rays, aim_mirrors) * static_cast<float>(pt.weight);
           path_trace::end_sample(pt.weight * area.area_m2(t.part) / (static_cast<double>(out.n[static_cast<size_t>(t.part)]) * kStreams));
         }
         const Spectrum c = control ? cv.at(t.part, pt) * static_cast<float>(pt.weight) : Spectrum();

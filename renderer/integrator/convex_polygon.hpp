@@ -160,6 +160,36 @@ inline bool convex_hull(const ConvexPolygon& a, const ConvexPolygon& b, ConvexPo
   return true;
 }
 
+/// Whether x lies in counter-clockwise `p` or within `tol` (a cross product, in squared
+/// coordinate units) outside an edge.
+inline bool contains(const ConvexPolygon& p, const Eigen::Vector2d& x, double tol) {
+  for (int k = 0; k < p.n; ++k) {
+    const Eigen::Vector2d& a = p.v[static_cast<size_t>(k)];
+    const Eigen::Vector2d e = p.v[static_cast<size_t>((k + 1) % p.n)] - a, d = x - a;
+    if (e.x() * d.y() - e.y() * d.x() < -tol) return false;
+  }
+  return p.n >= 3;
+}
+
+/// The point of convex `poly` that a uniform draw maps to: `want` in [0, area] picks a
+/// triangle of the fan from the first vertex by area (want's excess rescaled into it), u2 in
+/// [0, 1) the point in it. Uniform over the polygon for uniform want and u2, and a stratified
+/// want stays stratified.
+inline Eigen::Vector2d point_in_convex(const ConvexPolygon& poly, double want, double u2) {
+  const Eigen::Vector2d& a = poly.v[0];
+  double acc = 0.0;
+  int k = 1;
+  double fan = 0.0;
+  for (; k + 1 < poly.n; ++k) {
+    const Eigen::Vector2d e = poly.v[static_cast<size_t>(k)] - a, f = poly.v[static_cast<size_t>(k + 1)] - a;
+    fan = 0.5 * (e.x() * f.y() - e.y() * f.x());
+    if (acc + fan > want || k + 2 == poly.n) break;
+    acc += fan;
+  }
+  const double s = std::sqrt(fan > 0.0 ? std::clamp((want - acc) / fan, 0.0, 1.0) : 0.0);
+  return a + s * (1.0 - u2) * (poly.v[static_cast<size_t>(k)] - a) + s * u2 * (poly.v[static_cast<size_t>(k + 1)] - a);
+}
+
 /// r ∩ p for convex counter-clockwise p (n = 0 if empty or beyond the capacity).
 inline ConvexPolygon intersect_convex(const ConvexPolygon& r, const ConvexPolygon& p) {
   ConvexPolygon a = r, b;

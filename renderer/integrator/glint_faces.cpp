@@ -1,5 +1,7 @@
 #include "renderer/integrator/glint_faces.hpp"
 
+#include "renderer/integrator/mirror_footprints.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -21,7 +23,7 @@ std::vector<GlintFaceGroup> glint_face_groups(const std::vector<PartTriangles>& 
                std::abs(x.normal_part.dot(pt.p0[i].cast<double>() - x.p0[0])) < 1e-4;  // the same plane
       });
       if (g == groups.end()) {
-        groups.push_back({static_cast<int>(p), n, {}, {}, {}, 0.0, 0.0, 0.0});
+        groups.push_back({static_cast<int>(p), n, {}, {}, {}, 0.0, 0.0, 0.0, m, {}});
         g = groups.end() - 1;
       }
       g->lobe_sigma_rad = std::max(g->lobe_sigma_rad, sigma[static_cast<size_t>(m)]);
@@ -31,6 +33,11 @@ std::vector<GlintFaceGroup> glint_face_groups(const std::vector<PartTriangles>& 
       g->area_m2 += pt.area_m2[i];
       g->specular_albedo = std::max(g->specular_albedo, specular[static_cast<size_t>(m)]);
     }
+  }
+  for (GlintFaceGroup& g : groups) {
+    std::vector<Eigen::Vector3d> v;
+    for (size_t i = 0; i < g.p0.size(); ++i) v.insert(v.end(), {g.p0[i], g.p0[i] + g.e1[i], g.p0[i] + g.e2[i]});
+    g.outline = planar_outline(v, g.normal_part);
   }
   return groups;
 }
@@ -50,6 +57,7 @@ void EpochGlintFaces::select(const std::vector<GlintFaceGroup>& groups, const Po
     if (!(lit[i].power > 0.0)) break;
     const GlintFaceGroup& gr = groups[lit[i].group];
     const Eigen::Isometry3d& tf = posed.body_from_part(gr.part);
+    group_[static_cast<size_t>(n_)] = lit[i].group;
     Face& f = faces_[static_cast<size_t>(n_++)];
     f.n = lit[i].n;
     f.p0.clear(), f.e1.clear(), f.e2.clear(), f.cdf.clear(), f.bary1.clear(), f.bary2.clear();

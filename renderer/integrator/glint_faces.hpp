@@ -40,6 +40,8 @@ struct GlintFaceGroup {
   double area_m2 = 0.0;
   double specular_albedo = 0.0;            ///< max R_s over bands: the group's glint strength
   double lobe_sigma_rad = 0.0;             ///< spread of its glint's direction per axis (its widest material's)
+  int material = -1;                       ///< the material of its first triangle (Model::materials index)
+  std::vector<Eigen::Vector3d> outline;    ///< convex hull of its vertices, part frame
 };
 
 /// The epoch's selected faces, posed in the body frame.
@@ -51,6 +53,8 @@ class EpochGlintFaces {
   void select(const std::vector<GlintFaceGroup>& groups, const PosedScene& posed, const Eigen::Vector3d& sun_dir);
 
   int size() const { return n_; }
+  /// The index (in select()'s `groups`) of selected face k < size().
+  size_t group(int k) const { return group_[static_cast<size_t>(k)]; }
   /// A unit direction from x toward a point on face (u0 · size()), uniform by area; u0's
   /// remainder picks the triangle, (u1, u2) the point. False if the point is x's own plane.
   bool sample(const Eigen::Vector3d& x, double u0, double u1, double u2, Eigen::Vector3d& wi) const;
@@ -76,6 +80,7 @@ class EpochGlintFaces {
     double sigma = 0.0;                       // the glint direction's spread per axis [rad]
   };
   std::array<Face, kMax> faces_;
+  std::array<size_t, kMax> group_{};
   int n_ = 0;
 };
 

@@ -60,7 +60,7 @@ void PathTracer::collect_mirror_planes() {
   // face → another surface → observer is the interreflection that BRDF sampling at the other
   // surface finds only by chance. (Glossy wrinkled MLI and Kapton panels were tried too: their
   // cones are ~30° wide and the harness showed no gain.)
-  struct Group { int part; Eigen::Vector3d n; double half_angle, area, lobe; Eigen::AlignedBox3d box; std::vector<Eigen::Vector3d> v; };
+  struct Group { int part; Eigen::Vector3d n; double half_angle, area, lobe, reflectance; Eigen::AlignedBox3d box; std::vector<Eigen::Vector3d> v; };
   std::vector<Group> groups;
   for (size_t p = 0; p < triangles_.size(); ++p) {
     const PartTriangles& pt = triangles_[p];
@@ -76,11 +76,12 @@ void PathTracer::collect_mirror_planes() {
       auto g = std::find_if(groups.begin(), groups.end(),
                             [&](const Group& x) { return x.part == static_cast<int>(p) && x.n.dot(n) > 0.99999; });
       if (g == groups.end()) {
-        groups.push_back({static_cast<int>(p), n, half_angle, 0.0, m.lobe_exponent, {}, {}});
+        groups.push_back({static_cast<int>(p), n, half_angle, 0.0, m.lobe_exponent, 0.0, {}, {}});
         g = groups.end() - 1;
       }
       g->half_angle = std::max(g->half_angle, half_angle), g->area += pt.area_m2[i];
       g->lobe = std::min(g->lobe, m.lobe_exponent);
+      g->reflectance = std::max(g->reflectance, m.specular_albedo);
       const Eigen::Vector3d p0 = pt.p0[i].cast<double>();
       const Eigen::Vector3d p1 = p0 + pt.e1[i].cast<double>(), p2 = p0 + pt.e2[i].cast<double>();
       for (const Eigen::Vector3d& q : {p0, p1, p2})
@@ -94,7 +95,7 @@ void PathTracer::collect_mirror_planes() {
     for (const Eigen::Vector3d& q : groups[i].v) r = std::max(r, (q - c).norm());
     // (a hair wider, so a direction at the face's rim is never left outside by rounding)
     mirror_planes_.push_back({groups[i].part, groups[i].n, groups[i].half_angle, groups[i].area, c, r * (1.0 + 1e-6) + 1e-6,
-                              groups[i].lobe});
+                              groups[i].lobe, groups[i].reflectance, planar_outline(groups[i].v, groups[i].n)});
   }
 }
 
@@ -161,6 +162,7 @@ bool PathTracer::interaction(const EpochContext& ctx, const Hit& h, const Vec3& 
   it.ng = ng;
   it.p_off = p + ng * ctx.eps;
   it.mirrors = VertexMirrors(ctx.mirrors.data(), ctx.n_mirrors, it.p_off);
+  it.shares = ctx.shares(it.mirrors);
   it.frame = ShadingFrame::from_normal_tangent(n_shade, rot.col(0));
   it.wo_l = it.frame.to_local(wo);
   it.bxdf = mat.bxdf.get();
@@ -190,7 +192,7 @@ Spectrum PathTracer::sample_ld_sun(const EpochContext& ctx, const Interaction& i
   if (f.is_black()) return Spectrum();
   ++rays;
   if (occluded(ctx.scene, it.p_off, wi)) return Spectrum();
-  const double w = power_heuristic(ctx.sun.pdf, ctx.continuation_pdf(pdf_b, wi, it.p_off, it.mirrors));
+  const double w = power_heuristic(ctx.sun.pdf, ctx.continuation_pdf(pdf_b, wi, it.p_off, it.mirrors, it.shares));
   return beta * f * static_cast<float>(wi_l.z() * ctx.sun_radiance * w / ctx.sun.pdf);
 }
 
@@ -216,7 +218,7 @@ Spectrum PathTracer::li(const EpochContext& ctx, Vec3 org, Vec3 dir, const Pixel
 }
 
 Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, const Hit& first,
-                                 const PixelSampler& ps, std::uint64_t& rays) const {
+                                 const PixelSampler& ps, std::uint64_t& rays, bool footprint_first) const {
   Hit h = first;
   Spectrum L, beta(1.0f);
   double prev_pdf = 0.0;
@@ -242,7 +244,8 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     const Sample2 ub = ps.get2d(base + 1);
     const Sample2 ur = (depth >= kRouletteFromDepth || it.lobe_sample) ? ps.get2d(base + 2) : Sample2{0.0, 0.0};
     std::optional<Vec3> wi_l;
-    const auto sh = ctx.shares(it.mirrors);
+    if (depth == 0 && footprint_first) it.shares = ctx.shares(it.mirrors, true);
+    const auto sh = it.shares;
     const Sample2 um = sh.cones + sh.glints > 0.0 ? ps.get2d(base + 2000) : Sample2{1.0, 0.0};
     if (um.x < sh.cones) {
       Vec3 d;
@@ -273,7 +276,7 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     } else {
       double pdf_b = 0.0;
       const Spectrum f = bxdf.f_pdf(it.wo_l, *wi_l, pdf_b);
-      prev_pdf = ctx.continuation_pdf(pdf_b, wi, it.p_off, it.mirrors);
+      prev_pdf = ctx.continuation_pdf(pdf_b, wi, it.p_off, it.mirrors, it.shares);
       if (!(prev_pdf > 0.0) || f.is_black()) break;
       if (last) {
         ++rays;
@@ -341,6 +344,7 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
 
   // This epoch's mirror images of the Sun: the lit faces that intercept the most sunlight
   // (area × cos incidence), at most kMaxMirrors.
+  std::vector<const MirrorPlane*> lit_mirrors;  // ctx.mirrors' faces
   {
     struct Lit { double power; Vec3 axis, n; const MirrorPlane* m; };
     std::vector<Lit> lit;
@@ -352,10 +356,12 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
       if (c > 0.0) lit.push_back({m.area_m2 * c, sun_dir - 2.0 * c * n, n, &m});
     }
     std::stable_sort(lit.begin(), lit.end(), [](const Lit& x, const Lit& y) { return x.power > y.power; });
-    for (size_t i = 0; i < lit.size() && i < static_cast<size_t>(kMaxMirrors); ++i)
+    for (size_t i = 0; i < lit.size() && i < static_cast<size_t>(kMaxMirrors); ++i) {
       ctx.mirrors[static_cast<size_t>(ctx.n_mirrors++)] = {ConeSampler(lit[i].axis, std::cos(lit[i].m->cone_half_angle_rad)),
                                                            posed.body_from_part(lit[i].m->part) * lit[i].m->centre_part,
                                                            lit[i].m->radius_m, lit[i].n, sun_dir, lit[i].m->lobe_exponent};
+      lit_mirrors.push_back(lit[i].m);
+    }
   }
   ctx.glints.select(glint_groups_, posed, sun_dir);
 
@@ -381,6 +387,8 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
   const int nb = n_bands_, np = area.parts();
   DirectControlVariate cv(np);
   set_facet_importance(ctx, cam, obs_dir, sun_dir, area, cv);
+  MirrorFootprints footprints(np);
+  set_mirror_footprints(ctx, obs_dir, lit_mirrors, area, footprints);
   const double a_total = area.total_m2();
   double guess_total = 0.0;
   for (int p = 0; p < np; ++p) guess_total += area.guessed_intensity(p);
@@ -432,7 +440,7 @@ RenderResult PathTracer::render(const Pose& pose, const ViewGeometry& view, Samp
   const bool adaptive = settings_.target_rel_noise > 0.0;
   for (int pass = 0;; ++pass) {
     pass_data.keep_samples = images && (!adaptive || pass + 1 >= kMaxPasses);
-    render_area_pass(ctx, cam, area, cv, sample_key, pass, pass_data);
+    render_area_pass(ctx, cam, area, cv, footprints, sample_key, pass, pass_data);
     rays += pass_data.rays;
     pass_data.rays = 0;
     estimate(pass_data);

@@ -12,7 +12,8 @@
 // the next-event estimates; adaptive mode sizes its final pass by Neyman allocation over the
 // parts; export_area_images() splats the samples into the frame images.
 // Files: path_tracer.cpp (set-up, paths, next-event estimation, render()), area_pass.cpp (the
-// passes and the images), facet_importance.cpp (first-pass guesses, control variate),
+// passes and the images), facet_importance.cpp (first-pass guesses, control variate, mirror
+// footprints: mirror_footprints.hpp),
 // wrinkled_shading.cpp (statistical wrinkles); shared internals in path_tracer_detail.hpp.
 //
 // Settings, defaults and ranges: renderer/integrator/render_settings.hpp.
@@ -23,6 +24,7 @@
 #include "renderer/integrator/camera.hpp"
 #include "renderer/integrator/direct_control_variate.hpp"
 #include "renderer/integrator/glint_faces.hpp"
+#include "renderer/integrator/mirror_footprints.hpp"
 #include "renderer/integrator/projected_area.hpp"
 #include "renderer/integrator/render_engine.hpp"
 #include "renderer/sampling/sampler.hpp"
@@ -65,9 +67,10 @@ class PathTracer final : public RenderEngine {
 
   /// Radiance toward the observer along a camera ray, per band, per unit solar irradiance.
   Spectrum li(const EpochContext& ctx, Vec3 org, Vec3 dir, const PixelSampler& ps, std::uint64_t& rays) const;
-  /// The same from the ray's first hit `h`.
+  /// The same from the ray's first hit `h`; `footprint_first`: its point was drawn on a
+  /// mirror's footprint, and the continuation there aims at the mirrors more.
   Spectrum li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, const Hit& first, const PixelSampler& ps,
-                       std::uint64_t& rays) const;
+                       std::uint64_t& rays, bool footprint_first = false) const;
   /// The shading point of hit `h` on the ray org + t dir; false for a back face (absorbs).
   /// ps.get2d(wrinkle_pair) places this point's statistical wrinkle normals (drawn only if needed).
   bool interaction(const EpochContext& ctx, const Hit& h, const Vec3& org, const Vec3& dir, const PixelSampler& ps,
@@ -86,8 +89,11 @@ class PathTracer final : public RenderEngine {
   /// replicate stream of each part, scrambled by (seed, epoch, part, replicate, pass), in
   /// parallel chunks reduced in a fixed order.
   /// Each sample carries L − c(x) of the control variate `cv` (its parts that have one).
+  /// A part with mirror footprints (mirror_footprints.hpp) draws their share of its points on
+  /// them, every point weighed by the mixture's density.
   void render_area_pass(const EpochContext& ctx, const OrthoCamera& cam, const ProjectedArea& area,
-                        const DirectControlVariate& cv, SampleKey sample_key, int pass, AreaPass& out) const;
+                        const DirectControlVariate& cv, const MirrorFootprints& footprints, SampleKey sample_key,
+                        int pass, AreaPass& out) const;
 
   void collect_mirror_planes();
   void collect_glint_faces();
@@ -95,6 +101,17 @@ class PathTracer final : public RenderEngine {
   /// importance, and its smooth BRDF term's share as the control variate.
   void set_facet_importance(const EpochContext& ctx, const OrthoCamera& cam, const Vec3& obs_dir, const Vec3& sun_dir,
                             ProjectedArea& area, DirectControlVariate& cv) const;
+  struct MirrorPlane;
+  struct MaterialInstance;
+  /// The footprints of the lit mirrors' beams (`lit`, this epoch's images) on the seen
+  /// triangles that face them, each with a guess of the light it shows the observer.
+  void set_mirror_footprints(const EpochContext& ctx, const Vec3& obs_dir, const std::vector<const MirrorPlane*>& lit,
+                             const ProjectedArea& area, MirrorFootprints& out) const;
+  /// max over bands of f · cos θ_i toward wo of light from wi on a flat facet of `mat` with
+  /// normal n_part (part frame, rotated by rot), averaged over 5 wrinkle normals where
+  /// wrinkled: a guess. The smooth term's f_smooth · cos θ_i in `smooth` if not null.
+  double facet_brdf_cos(const MaterialInstance& mat, const Eigen::Matrix3d& rot, const Vec3& n_part, const Vec3& wo,
+                        const Vec3& wi, Spectrum* smooth) const;
 
   /// Radiance, variance and sample-count images splatted from an area pass's samples.
   void export_area_images(const AreaPass& pass, const ProjectedArea& area, const OrthoCamera& cam,
@@ -130,6 +147,8 @@ class PathTracer final : public RenderEngine {
     Eigen::Vector3d centre_part;  // bounding sphere of the group's triangles, part frame [m]
     double radius_m;
     double lobe_exponent;         // the group's widest lobe (its materials' smallest N)
+    double reflectance;           // the group's largest specular albedo
+    std::vector<Eigen::Vector3d> outline_part;  // convex hull of its vertices, part frame
   };
   std::vector<MirrorPlane> mirror_planes_;
   std::vector<GlintFaceGroup> glint_groups_;  // flat glossy faces: secondary sources seen in mirrors

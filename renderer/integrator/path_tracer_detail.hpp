@@ -109,6 +109,10 @@ constexpr int kMaxMirrors = VertexMirrors::kMax;
 constexpr double kMirrorGuideShare = 0.25;
 // Share drawn toward a point on a lit glossy face (glint_faces.hpp).
 constexpr double kGlintGuideShare = 0.25;
+// At a first vertex drawn on a mirror's footprint (mirror_footprints.hpp) the continuation aims
+// at the mirror images with this share instead (and at the glint faces with kGlintGuideShare / 2):
+// that is the light the point was drawn for.
+constexpr double kFootprintMirrorShare = 0.75;
 // Lobe exponent from which an unwrinkled Ashikhmin–Shirley surface counts as a near-mirror.
 constexpr double kMirrorLobe = 500.0;
 
@@ -129,16 +133,18 @@ struct EpochContext {
 
   struct Shares { double cones, glints; };
   /// The guided shares of the continuation from a point that can aim at the mirror images vm
-  /// (the rest is BRDF sampling).
-  Shares shares(const VertexMirrors& vm) const {
+  /// (the rest is BRDF sampling); `footprint`: the point was drawn on a mirror's footprint.
+  /// Any shares keep the estimate unbiased, as long as a vertex's continuation and its MIS
+  /// weights use the same ones (Interaction::shares).
+  Shares shares(const VertexMirrors& vm, bool footprint = false) const {
+    if (footprint && vm.size() > 0) return {kFootprintMirrorShare, glints.size() > 0 ? 0.5 * kGlintGuideShare : 0.0};
     return {vm.size() > 0 ? kMirrorGuideShare : 0.0, glints.size() > 0 ? kGlintGuideShare : 0.0};
   }
   // Solid-angle pdf of the continuation direction wi from x: the defensive mixture of BRDF
   // sampling (pdf_brdf), directions toward the mirror images (mirror_guides.hpp) and points on
   // the lit glossy faces. Unbiased for any lists (the BRDF part covers every direction); the
   // MIS weights against the Sun use this same pdf.
-  double continuation_pdf(double pdf_brdf, const Vec3& wi, const Vec3& x, const VertexMirrors& vm) const {
-    const Shares sh = shares(vm);
+  double continuation_pdf(double pdf_brdf, const Vec3& wi, const Vec3& x, const VertexMirrors& vm, const Shares& sh) const {
     double pdf = (1.0 - sh.cones - sh.glints) * pdf_brdf;
     if (sh.cones > 0.0) pdf += sh.cones * vm.pdf(wi);
     if (sh.glints > 0.0) pdf += sh.glints * glints.pdf(x, wi);
@@ -153,6 +159,7 @@ struct Interaction {
   ShadingFrame frame;                  // shading frame: interpolated normal, then wrinkles
   Vec3 wo_l;                           // wo in the shading frame
   VertexMirrors mirrors;               // the Sun's mirror images worth aiming at from p_off
+  EpochContext::Shares shares{0.0, 0.0};  // the continuation's guided shares here
   const BxDF* bxdf;
   bool lobe_sample;                    // the BxDF uses the lobe-choice sample
   // Statistical wrinkles (null: none, or explicit): the field's axes around the unperturbed

@@ -130,7 +130,16 @@ ProjectedArea::Point ProjectedArea::sample(int part, double u1, double u2) const
   const PartTriangles& t = (*parts_)[static_cast<size_t>(part)];
   const Eigen::Vector3d x_part = t.p0[i].cast<double>() + b1 * t.e1[i].cast<double>() + b2 * t.e2[i].cast<double>();
   return {posed_->body_from_part(part) * x_part, t.prim[i], static_cast<unsigned>(i), static_cast<float>(b1),
-          static_cast<float>(b2), importance ? weight_[static_cast<size_t>(part)][i] : 1.0, lit, seen};
+          static_cast<float>(b2), importance ? weight_[static_cast<size_t>(part)][i] : 1.0, lit, seen, false, {b1, b2}};
+}
+
+ProjectedArea::Point ProjectedArea::point_at(int part, size_t i, const Eigen::Vector2d& b) const {
+  bool lit = false, exact = false;
+  const bool on_piece = regions_->locate(part, i, b, lit, exact);
+  const PartTriangles& t = (*parts_)[static_cast<size_t>(part)];
+  const Eigen::Vector3d x_part = t.p0[i].cast<double>() + b.x() * t.e1[i].cast<double>() + b.y() * t.e2[i].cast<double>();
+  return {posed_->body_from_part(part) * x_part, t.prim[i], static_cast<unsigned>(i), static_cast<float>(b.x()),
+          static_cast<float>(b.y()), 1.0, lit, exact, !on_piece, b};
 }
 
 }  // namespace glint::render

@@ -68,6 +68,8 @@ class ProjectedArea {
     double weight;           ///< density ratio (area density / sampling density): 1 without importance
     bool lit;                ///< on a piece the Sun's centre lights (VisibleRegions)
     bool seen;               ///< on a piece known to be seen (an exact cut): no visibility ray needed
+    bool hidden = false;     ///< on no seen piece (point_at only): the observer does not see it
+    Eigen::Vector2d bary{0.0, 0.0};  ///< (b1, b2) unrounded
   };
   /// A point of `part` (area_m2(part) > 0), uniform in projected area on its triangle's seen
   /// pieces; u1
@@ -75,6 +77,14 @@ class ProjectedArea {
   /// barycentric coordinate, so a stratified (u1, u2) stays stratified over the part's surface.
   /// E[weight · g(point)] = mean of g over the part's projected area, for any g.
   Point sample(int part, double u1, double u2) const;
+  /// The point (b1, b2) of triangle i (PartTriangles order), drawn by another technique: its
+  /// pieces' flags, or hidden; weight left 1 (the caller's mixture sets it).
+  Point point_at(int part, size_t i, const Eigen::Vector2d& b) const;
+  /// sample()'s weight on triangle i: 1 / (A_part × its projected-area density there).
+  double base_weight(int part, size_t i) const {
+    const auto& w = weight_[static_cast<size_t>(part)];
+    return w.empty() ? 1.0 : w[i];
+  }
 
  private:
   const std::vector<PartTriangles>* parts_;

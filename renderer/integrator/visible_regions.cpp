@@ -358,23 +358,25 @@ void VisibleRegions::sample(int part, size_t i, double r, double u2, double& b1,
   const Piece* pc = std::upper_bound(first, last, target, [](double x, const Piece& q) { return x < q.cum_area; });
   if (pc == last) --pc;
   const double lo = pc == first ? 0.0 : (pc - 1)->cum_area;
-  // a fan from the first vertex; pick its triangle by area (the piece's area is its step in
-  // cum_area), then uniform in it
-  const ConvexPolygon& poly = pc->poly;
-  const Vec2& a = poly.v[0];
-  const double want = std::clamp(target - lo, 0.0, pc->cum_area - lo);
-  double acc = 0.0;
-  int k = 1;
-  double fan = 0.0;
-  for (; k + 1 < poly.n; ++k) {
-    const Vec2 e = poly.v[static_cast<size_t>(k)] - a, f = poly.v[static_cast<size_t>(k + 1)] - a;
-    fan = 0.5 * (e.x() * f.y() - e.y() * f.x());
-    if (acc + fan > want || k + 2 == poly.n) break;
-    acc += fan;
-  }
-  const double s = std::sqrt(fan > 0.0 ? std::clamp((want - acc) / fan, 0.0, 1.0) : 0.0);
-  const Vec2 x = a + s * (1.0 - u2) * (poly.v[static_cast<size_t>(k)] - a) + s * u2 * (poly.v[static_cast<size_t>(k + 1)] - a);
+  // (the piece's area is its step in cum_area)
+  const Vec2 x = point_in_convex(pc->poly, std::clamp(target - lo, 0.0, pc->cum_area - lo), u2);
   b1 = x.x(), b2 = x.y(), lit = pc->lit, exact = t.exact;
+}
+
+bool VisibleRegions::locate(int part, size_t i, const Vec2& b, bool& lit, bool& exact) const {
+  const Triangle& t = tri_[static_cast<size_t>(part)][i];
+  exact = t.exact;
+  if (t.count == 0) {
+    lit = t.whole_lit;
+    return t.seen > 0.0;
+  }
+  for (const Piece* pc = &pieces_[t.first]; pc != &pieces_[t.first] + t.count; ++pc)
+    if (contains(pc->poly, b, 1e-13)) {
+      lit = pc->lit;
+      return true;
+    }
+  lit = false;
+  return false;
 }
 
 }  // namespace glint::render

@@ -60,6 +60,10 @@ class VisibleRegions {
   /// pieces and their fan triangles, so a stratified r stays stratified): its coordinates and
   /// whether it lies on a lit piece (count 0: whole_lit), and Triangle::exact.
   void sample(int part, size_t i, double r, double u2, double& b1, double& b2, bool& lit, bool& exact) const;
+  /// Whether the point b = (b1, b2) of triangle i lies on a seen piece (or within 1e-13 of
+  /// one, the float rounding of a draw at its edge); if so, whether that piece is lit.
+  /// Triangle::exact in `exact`.
+  bool locate(int part, size_t i, const Eigen::Vector2d& b, bool& lit, bool& exact) const;
 
  private:
   bool cut_ = false;

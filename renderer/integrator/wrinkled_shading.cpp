@@ -124,7 +124,7 @@ double wrinkled_brdf_pdf_proxy(const Interaction& it, const Vec3& wi) {
 Spectrum PathTracer::wrinkled_continuation_weight(const EpochContext& ctx, const Interaction& it, const Vec3& wi_l,
                                                   const Vec3& wi, bool brdf_sampled) const {
   const double p_proxy = wrinkled_brdf_pdf_proxy(it, wi);
-  const double denom = ctx.continuation_pdf(p_proxy, wi, it.p_off, it.mirrors);
+  const double denom = ctx.continuation_pdf(p_proxy, wi, it.p_off, it.mirrors, it.shares);
   if (!(denom > 0.0)) return Spectrum();
   if (!brdf_sampled) return wrinkle_averaged_brdf_cos(it, wi, wi) * static_cast<float>(1.0 / denom);
   if (!(wi_l.z() > 0.0)) return Spectrum();

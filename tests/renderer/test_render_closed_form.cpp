@@ -24,6 +24,7 @@ MaterialLibrary test_library() {
   lib.add(Material::lambert("lambert80", 0.8));
   lib.add(Material::ashikhmin_shirley("mirror", 0.0, 1.0, 1e4, 1e4));
   lib.add(Material::ashikhmin_shirley("tape", 0.0, 1.0, 1000, 1000));  // the aluminium tape's lobe
+  lib.add(Material::ashikhmin_shirley("glossy", 0.0, 0.8, 50, 50));    // glossy, not a mirror
   return lib;
 }
 
@@ -301,9 +302,15 @@ TEST_CASE("mirror-lit Lambertian face: the Sun's image in a mirror lights it as 
 //   I = ρ/π · o_z · R(35°) · A_A · cos 35°.
 // From the floor the mirror's bounding sphere fills a 2° cap inside the Sun image's 11° cone:
 // the guided directions come from that cap (mirror_guides.hpp), whose density must be right.
-TEST_CASE("a distant small mirror lights a floor as the closed form says", "[render][mirror]") {
-  auto lib = test_library();
+namespace {
+struct MirrorOverFloor {
   Model scene;
+  Eigen::Vector3d sun, obs;
+  double cos_i, ref;
+};
+MirrorOverFloor mirror_over_floor() {
+  MirrorOverFloor m;
+  Model& scene = m.scene;
   scene.name = "mirror_over_floor";
   scene.materials = {"lambert80", "tape"};
   Part part;
@@ -312,16 +319,28 @@ TEST_CASE("a distant small mirror lights a floor as the closed form says", "[ren
   add_quad(part, {-5, -5, 0}, {5, -5, 0}, {5, 5, 0}, {-5, 5, 0}, 0);
   const double e = 20.0 * M_PI / 180;
   const Eigen::Vector3d sun(std::cos(e), 0, -std::sin(e)), down(0, 0, -1);
+  m.sun = sun;
   const Eigen::Vector3d n = (sun + down).normalized(), e1(0, 1, 0), e2 = n.cross(e1);
   const Eigen::Vector3d c(0, 0, 10), u1 = 0.25 * e1, u2 = 0.25 * e2;
   const auto f = [](const Eigen::Vector3d& v) { return v.cast<float>().eval(); };
   add_quad(part, f(c - u1 - u2), f(c + u1 - u2), f(c + u1 + u2), f(c - u1 + u2), 1);  // normal e1 × e2 = n
   scene.parts.push_back(std::move(part));
   const double cos_i = n.dot(sun);
-  REQUIRE(cos_i == Approx(std::cos(35.0 * M_PI / 180)));
-  const Eigen::Vector3d obs(0, std::sin(50.0 * M_PI / 180), std::cos(50.0 * M_PI / 180));
+  m.obs = Eigen::Vector3d(0, std::sin(50.0 * M_PI / 180), std::cos(50.0 * M_PI / 180));
   const AshikhminShirley brdf(Spectrum(0.0f), Spectrum(1.0f), 1000, 1000);
-  const double ref = 0.8 / M_PI * obs.z() * mirror_albedo(brdf, std::acos(cos_i), 1000) * 0.25 * cos_i;
+  m.cos_i = cos_i;
+  m.ref = 0.8 / M_PI * m.obs.z() * mirror_albedo(brdf, std::acos(cos_i), 1000) * 0.25 * cos_i;
+  return m;
+}
+}  // namespace
+
+TEST_CASE("a distant small mirror lights a floor as the closed form says", "[render][mirror]") {
+  auto lib = test_library();
+  const MirrorOverFloor m = mirror_over_floor();
+  const Model& scene = m.scene;
+  const Eigen::Vector3d &sun = m.sun, &obs = m.obs;
+  const double ref = m.ref;
+  REQUIRE(m.cos_i == Approx(std::cos(35.0 * M_PI / 180)));
   // the mean of 4 seeds, with its σ from theirs (over 30 seeds at spp 64: mean error +0.08%,
   // rms z 0.90)
   double sum = 0.0, var = 0.0;
@@ -335,4 +354,81 @@ TEST_CASE("a distant small mirror lights a floor as the closed form says", "[ren
   INFO("I=" << got << " ref=" << ref << " sigma=" << sigma << " rel err=" << (got - ref) / ref);
   CHECK(std::abs(got - ref) <= 4 * sigma);
   CHECK(sigma <= 0.005 * ref);
+}
+
+// The same scene, for the mirror's footprint (mirror_footprints.hpp): the mirror's beam, blurred
+// by its lobe, lights a few m² of the 100 m² floor, and a share of the floor's points is drawn
+// on that footprint. The estimate must stay on the closed form and each render's σ must stand
+// for the scatter of independent renders. At this budget the scatter of one render is 1.9%
+// with the footprint and 7.3% without it (24 seeds each); the bound below is half the latter.
+TEST_CASE("the mirror's footprint on the floor: drawn on purpose, on the closed form, with honest σ", "[render][mirror]") {
+  auto lib = test_library();
+  const MirrorOverFloor m = mirror_over_floor();
+  constexpr int kSeeds = 24;
+  double sum = 0.0, sum2 = 0.0, z2 = 0.0, sigma2 = 0.0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    auto st = settings(8, 64, 2);
+    st.seed = static_cast<std::uint64_t>(seed);
+    const RenderResult r = make_path_tracer(m.scene, lib, st)->render(pose_model(m.scene), {m.sun, m.obs, std::nullopt}, 0, nullptr);
+    const double x = r.bands[0].intensity_m2, s = r.bands[0].sigma_m2;
+    sum += x, sum2 += x * x, sigma2 += s * s, z2 += std::pow((x - m.ref) / s, 2);
+  }
+  const double mean = sum / kSeeds, scatter = std::sqrt((sum2 - kSeeds * mean * mean) / (kSeeds - 1));
+  const double sigma = std::sqrt(sigma2 / kSeeds), z_rms = std::sqrt(z2 / kSeeds);
+  INFO("mean " << mean << " ref " << m.ref << " rel err " << (mean - m.ref) / m.ref << " scatter " << scatter / m.ref
+             << " reported " << sigma / m.ref << " z_rms " << z_rms);
+  CHECK(std::abs(mean - m.ref) <= 4 * scatter / std::sqrt(kSeeds));
+  CHECK(z_rms == Approx(1.0).margin(0.5));  // 24 seeds: rms z of a true σ is within 1 ± 0.3 at 95%
+  CHECK(scatter <= 0.035 * m.ref);
+}
+
+// Sun → a lit glossy face → a mirror → observer, the other kind of footprint: the mirror M
+// (6 m square, z = 0, normal +z, lobe 10⁴) is unlit (the Sun 10° below its horizon); a glossy
+// face G (0.5 m square, A–S R_s 0.8, lobe 50) hangs 1 m above it, facing down 30° from the
+// vertical toward the Sun, which lights it from beside M. The observer, 40° from the vertical,
+// sees G's back (black, hiding a patch of M away from G's image) and, in M, G's front along
+// w = o mirrored about +z. G's radiance toward M is the same from all of it (distant Sun and
+// observer), so with two interactions
+//   I = R_M(40°) · f_G(−w, s) (n_G · s) · A_G |n_G · w|,
+// A_G |n_G · w| being G's image's projected area. The cover glass showing GOES's bus glint is
+// this path; the points drawn on G's footprint in M must keep it unbiased and cut the noise.
+TEST_CASE("a glossy face seen in a mirror: its footprint keeps the closed form", "[render][mirror]") {
+  auto lib = test_library();
+  Model scene;
+  scene.name = "glossy_over_mirror";
+  scene.materials = {"mirror", "glossy"};
+  Part mirror, face;
+  mirror.name = "mirror";
+  mirror.closed = false;
+  add_quad(mirror, {-3, -3, 0}, {3, -3, 0}, {3, 3, 0}, {-3, 3, 0}, 0);
+  const double deg = M_PI / 180;
+  const Eigen::Vector3d n(std::sin(30 * deg), 0, -std::cos(30 * deg)), e1(0, 1, 0), e2 = n.cross(e1);
+  const Eigen::Vector3d c(0, 0, 1), u1 = 0.25 * e1, u2 = 0.25 * e2;
+  const auto f = [](const Eigen::Vector3d& v) { return v.cast<float>().eval(); };
+  face.name = "face";
+  face.closed = false;
+  add_quad(face, f(c - u1 - u2), f(c + u1 - u2), f(c + u1 + u2), f(c - u1 + u2), 1);  // normal e1 × e2 = n
+  scene.parts = {mirror, face};
+  const Eigen::Vector3d sun(std::cos(10 * deg), 0, -std::sin(10 * deg)), obs(-std::sin(40 * deg), 0, std::cos(40 * deg));
+  const Eigen::Vector3d w(-obs.x(), 0, obs.z());
+  REQUIRE(n.dot(sun) > 0.0);
+  REQUIRE(n.dot(obs) < 0.0);
+  const AshikhminShirley m_brdf(Spectrum(0.0f), Spectrum(1.0f), 1e4, 1e4), g_brdf(Spectrum(0.0f), Spectrum(0.8f), 50, 50);
+  const ShadingFrame fr = ShadingFrame::from_normal(n);
+  const double f_g = g_brdf.f(fr.to_local(-w), fr.to_local(sun))[0];
+  const double ref = mirror_albedo(m_brdf, 40 * deg, 1e4) * f_g * n.dot(sun) * 0.25 * std::abs(n.dot(w));
+  constexpr int kSeeds = 8;
+  double sum = 0.0, var = 0.0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    auto st = settings(32, 128, 2);
+    st.seed = static_cast<std::uint64_t>(seed);
+    const RenderResult r = make_path_tracer(scene, lib, st)->render(pose_model(scene), {sun, obs, std::nullopt}, 0, nullptr);
+    sum += r.bands[0].intensity_m2, var += std::pow(r.bands[0].sigma_m2, 2);
+  }
+  const double got = sum / kSeeds, sigma = std::sqrt(var) / kSeeds;
+  INFO("I=" << got << " ref=" << ref << " sigma=" << sigma << " rel err=" << (got - ref) / ref);
+  // (+0.3%: the mirror lobe, 1.1° wide, averages f_G over its directions, which the closed
+  // form leaves out; measured −0.26% ± 0.07% here, and −0.50% ± 0.66% without the footprint)
+  CHECK(std::abs(got - ref) <= 4 * sigma + 0.003 * ref);
+  CHECK(sigma <= 0.002 * ref);  // 0.07% with the footprint, 0.66% without it
 }

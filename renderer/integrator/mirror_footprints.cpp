@@ -1,0 +1,168 @@
+#include "renderer/integrator/mirror_footprints.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+
+namespace glint::render {
+
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+using Vec3 = Eigen::Vector3d;
+
+// The outline's part in front of t's plane (farther than tol along d), projected back along d
+// onto the plane, appended as (b1, b2) points.
+void project_along(const PlaneTriangle& t, const std::vector<Vec3>& outline, const Vec3& d, double tol,
+                   std::vector<Vec2>& out) {
+  const double dn = d.dot(t.n);
+  if (!(dn > 1e-9)) return;
+  auto put = [&](const Vec3& x) {
+    const Vec3 on_plane = x - ((x - t.p0).dot(t.n) / dn) * d - t.p0;
+    out.emplace_back(on_plane.dot(t.f1), on_plane.dot(t.f2));
+  };
+  const size_t m = outline.size();
+  for (size_t k = 0; k < m; ++k) {
+    const Vec3 &p = outline[k], &q = outline[(k + 1) % m];
+    const double sp = (p - t.p0).dot(t.n) / dn - tol, sq = (q - t.p0).dot(t.n) / dn - tol;
+    if (sp > 0.0) put(p);
+    if ((sp > 0.0) != (sq > 0.0)) put(p + (sp / (sp - sq)) * (q - p));
+  }
+}
+
+// Andrew's monotone chain: in h the indices of the points' convex hull, counter-clockwise,
+// collinear and repeated points dropped (empty if degenerate).
+void hull_indices(const std::vector<Vec2>& pts, std::vector<size_t>& h) {
+  std::vector<size_t> order(pts.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t p, size_t q) {
+    return pts[p].x() < pts[q].x() || (pts[p].x() == pts[q].x() && pts[p].y() < pts[q].y());
+  });
+  auto cross = [&](size_t o, size_t p, size_t q) {
+    return (pts[p].x() - pts[o].x()) * (pts[q].y() - pts[o].y()) - (pts[p].y() - pts[o].y()) * (pts[q].x() - pts[o].x());
+  };
+  h.resize(2 * order.size() + 1);
+  size_t k = 0;
+  for (size_t i = 0; i < order.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], order[i]) <= 0.0) --k;
+    h[k++] = order[i];
+  }
+  for (size_t i = order.size() - 1, lower = k + 1; order.size() > 1 && i-- > 0;) {
+    while (k >= lower && cross(h[k - 2], h[k - 1], order[i]) <= 0.0) --k;
+    h[k++] = order[i];
+  }
+  h.resize(k > 0 ? k - 1 : 0);
+  if (h.size() < 3) h.clear();
+}
+
+// The hull as a polygon; past the polygon capacity (less the 3 vertices clipping to a
+// triangle may add), the points' bounding box, a convex superset.
+ConvexPolygon hull_of(const std::vector<Vec2>& pts) {
+  ConvexPolygon out;
+  std::vector<size_t> h;
+  hull_indices(pts, h);
+  if (h.empty()) return out;
+  if (h.size() > static_cast<size_t>(ConvexPolygon::kMaxVertices) - 4) {
+    Vec2 lo = pts.front(), hi = pts.front();
+    for (const Vec2& p : pts) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    out.v[0] = lo, out.v[1] = Vec2(hi.x(), lo.y()), out.v[2] = hi, out.v[3] = Vec2(lo.x(), hi.y());
+    out.n = 4;
+    return out;
+  }
+  for (size_t i = 0; i < h.size(); ++i) out.v[i] = pts[h[i]];
+  out.n = static_cast<int>(h.size());
+  return out;
+}
+
+}  // namespace
+
+PlaneTriangle PlaneTriangle::from(const Vec3& p0, const Vec3& e1, const Vec3& e2) {
+  PlaneTriangle t{p0, e1, e2, Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  const Vec3 c = e1.cross(e2);
+  if (!(c.norm() > 0.0)) return t;
+  t.n = c.normalized();
+  const Vec3 g1 = e2.cross(t.n), g2 = t.n.cross(e1);
+  t.f1 = g1 / e1.dot(g1);
+  t.f2 = g2 / e2.dot(g2);
+  return t;
+}
+
+std::vector<Vec3> planar_outline(const std::vector<Vec3>& pts, const Vec3& n) {
+  const Vec3 a = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 u = n.cross(a).normalized(), v = n.cross(u);  // (u, v, n) right-handed
+  std::vector<Vec2> q;
+  for (const Vec3& p : pts) q.emplace_back(p.dot(u), p.dot(v));
+  std::vector<size_t> h;
+  hull_indices(q, h);
+  std::vector<Vec3> out;
+  for (size_t i : h) out.push_back(pts[i]);
+  return out;
+}
+
+ConvexPolygon beam_footprint(const PlaneTriangle& t, const std::vector<Vec3>& outline, const Vec3& w, double spread_rad,
+                             double tol_m) {
+  if (!(w.dot(t.n) > 0.0) || outline.size() < 3) return {};
+  const Vec3 a = std::abs(w.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 u = w.cross(a).normalized(), v = w.cross(u);
+  const double s = std::tan(spread_rad);
+  std::vector<Vec2> pts;
+  project_along(t, outline, w, tol_m, pts);
+  for (const Vec3& off : {u, Vec3(-u), v, Vec3(-v)}) project_along(t, outline, (w + s * off).normalized(), tol_m, pts);
+  ConvexPolygon whole;
+  whole.v[0] = Vec2(0, 0), whole.v[1] = Vec2(1, 0), whole.v[2] = Vec2(0, 1);
+  whole.n = 3;
+  return intersect_convex(hull_of(pts), whole);
+}
+
+void MirrorFootprints::add(int part, unsigned tri, const ConvexPolygon& poly, double a_perp_m2, double guess_m2,
+                           bool aim_mirrors) {
+  const double area = poly.area();
+  if (!(area > 1e-12) || !(a_perp_m2 > 0.0) || !(guess_m2 > 0.0)) return;
+  fp_[static_cast<size_t>(part)].push_back({tri, poly, area, a_perp_m2, 0.0, 0.0, aim_mirrors, guess_m2});
+}
+
+void MirrorFootprints::finish(const std::vector<double>& part_guess_m2) {
+  for (size_t p = 0; p < fp_.size(); ++p) {
+    std::vector<Footprint>& v = fp_[p];
+    share_[p] = 0.0;
+    if (v.empty()) continue;
+    if (v.size() > kMaxPerPart) {  // the largest guesses, back in triangle order
+      std::stable_sort(v.begin(), v.end(), [](const Footprint& a, const Footprint& b) { return a.guess > b.guess; });
+      v.resize(kMaxPerPart);
+      std::stable_sort(v.begin(), v.end(), [](const Footprint& a, const Footprint& b) { return a.tri < b.tri; });
+    }
+    double g = 0.0;
+    for (Footprint& f : v) f.cum = g += f.guess;
+    const double g_part = part_guess_m2[p];
+    for (Footprint& f : v) {
+      f.prob = f.guess / g;
+      f.cum /= g;
+    }
+    v.back().cum = 1.0;
+    share_[p] = kMaxShare * g / (g + g_part);
+  }
+}
+
+bool MirrorFootprints::sample(int part, double u1, double u2, unsigned& tri, Eigen::Vector2d& b) const {
+  const std::vector<Footprint>& v = fp_[static_cast<size_t>(part)];
+  auto it = std::upper_bound(v.begin(), v.end(), u1, [](double x, const Footprint& f) { return x < f.cum; });
+  if (it == v.end()) --it;
+  const double lo = it == v.begin() ? 0.0 : (it - 1)->cum;
+  const double r = std::clamp((u1 - lo) / (it->cum - lo), 0.0, 1.0);
+  tri = it->tri;
+  b = point_in_convex(it->poly, r * it->area, u2);
+  return it->aim_mirrors;
+}
+
+double MirrorFootprints::pdf(int part, unsigned tri, const Eigen::Vector2d& b) const {
+  const std::vector<Footprint>& v = fp_[static_cast<size_t>(part)];
+  auto it = std::lower_bound(v.begin(), v.end(), tri, [](const Footprint& f, unsigned t) { return f.tri < t; });
+  double pdf = 0.0;
+  for (; it != v.end() && it->tri == tri; ++it)
+    if (contains(it->poly, b, 1e-13)) pdf += it->prob / it->a_perp;
+  return pdf;
+}
+
+}  // namespace glint::render
