@@ -12,8 +12,8 @@
 // the next-event estimates; adaptive mode sizes its final pass by Neyman allocation over the
 // parts; export_area_images() splats the samples into the frame images.
 // Files: path_tracer.cpp (set-up, paths, next-event estimation, render()), area_pass.cpp (the
-// passes and the images), facet_importance.cpp (first-pass guesses, control variate, mirror
-// footprints: mirror_footprints.hpp),
+// passes and the images), facet_importance.cpp (first-pass guesses, control variate),
+// mirror_footprint_sources.cpp (the first vertex's mirror footprints, mirror_footprints.hpp),
 // wrinkled_shading.cpp (statistical wrinkles); shared internals in path_tracer_detail.hpp.
 //
 // Settings, defaults and ranges: renderer/integrator/render_settings.hpp.
