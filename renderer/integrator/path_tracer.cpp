@@ -226,6 +226,8 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
   for (int depth = 0; have_hit; ++depth) {
     Interaction it;
     if (!interaction(ctx, h, org, dir, ps, kWrinklePair + static_cast<std::uint32_t>(depth), it)) break;
+    // (before next-event estimation: its MIS weight must use the shares the continuation uses)
+    if (depth == 0 && footprint_first) it.shares = ctx.shares(it.mirrors, true);
     path_trace::vertex(h.part, it.wrinkles != nullptr);
     const BxDF& bxdf = *it.bxdf;
     const auto base = static_cast<std::uint32_t>(1 + 3 * depth);
@@ -244,7 +246,6 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     const Sample2 ub = ps.get2d(base + 1);
     const Sample2 ur = (depth >= kRouletteFromDepth || it.lobe_sample) ? ps.get2d(base + 2) : Sample2{0.0, 0.0};
     std::optional<Vec3> wi_l;
-    if (depth == 0 && footprint_first) it.shares = ctx.shares(it.mirrors, true);
     const auto sh = it.shares;
     const Sample2 um = sh.cones + sh.glints > 0.0 ? ps.get2d(base + 2000) : Sample2{1.0, 0.0};
     if (um.x < sh.cones) {
