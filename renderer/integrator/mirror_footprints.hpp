@@ -72,7 +72,6 @@ class MirrorFootprints {
   bool sample(int part, double u1, double u2, unsigned& tri, Eigen::Vector2d& b) const;
   /// Projected-area density [1/m²] of sample() at point b of triangle tri.
   double pdf(int part, unsigned tri, const Eigen::Vector2d& b) const;
-  size_t count(int part) const { return fp_[static_cast<size_t>(part)].size(); }
 
  private:
   struct Footprint {

@@ -1,5 +1,7 @@
 #include "renderer/integrator/visible_regions.hpp"
 
+#include "renderer/integrator/mirror_footprints.hpp"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -24,10 +26,7 @@ constexpr int kMaxCuts = 64;  // likewise, shadows that cut something
 // A self-occluding part larger than this is not cut against itself (see the constructor).
 constexpr size_t kMaxSelfCutTriangles = 512;
 
-struct Tri3 {
-  Vec3 p0, e1, e2, n;  // body frame; n unit
-  Vec3 f1, f2;         // dual of (e1, e2) in the plane: b1 = (x − p0)·f1, b2 = (x − p0)·f2
-};
+using Tri3 = PlaneTriangle;  // body frame (mirror_footprints.hpp)
 
 /// The triangles projected on the plane across one direction, binned per part in a uniform
 /// grid, to find those that may lie in front of a given one. A part is skipped whole when its
@@ -263,16 +262,8 @@ VisibleRegions::VisibleRegions(const std::vector<PartTriangles>& parts, const Po
     const Eigen::Isometry3d& x = posed.body_from_part(static_cast<int>(p));
     const PartTriangles& pt = parts[p];
     for (size_t i = 0; i < pt.prim.size(); ++i) {
-      Tri3 t;
-      t.p0 = x * pt.p0[i].cast<double>();
-      t.e1 = x.linear() * pt.e1[i].cast<double>();
-      t.e2 = x.linear() * pt.e2[i].cast<double>();
-      const Vec3 c = t.e1.cross(t.e2);
-      t.n = c.norm() > 0.0 ? Vec3(c.normalized()) : Vec3::Zero();
-      const Vec3 g1 = t.e2.cross(t.n), g2 = t.n.cross(t.e1);
-      const double d1 = t.e1.dot(g1), d2 = t.e2.dot(g2);
-      t.f1 = d1 != 0.0 ? Vec3(g1 / d1) : Vec3::Zero();
-      t.f2 = d2 != 0.0 ? Vec3(g2 / d2) : Vec3::Zero();
+      const Tri3 t = PlaneTriangle::from(x * pt.p0[i].cast<double>(), x.linear() * pt.e1[i].cast<double>(),
+                                         x.linear() * pt.e2[i].cast<double>());
       tris.push_back(t);
       owner.push_back({static_cast<int>(p), i});
     }
