@@ -53,14 +53,17 @@ void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& ca
         const Sample2 u = ps.get2d(0);
         const double v = (block + u.x) * (1.0 / kBlocks);
         ProjectedArea::Point pt;
-        bool on_footprint = false, aim_mirrors = false;
+        bool on_footprint = false;
+        FirstVertexAim aim;
         if (!(beta > 0.0)) {
           pt = area.sample(t.part, v, u.y);
         } else {  // the mixture with the mirror footprints (mirror_footprints.hpp)
           if (v < beta) {
             unsigned tri;
             Eigen::Vector2d b;
-            aim_mirrors = footprints.sample(t.part, v / beta, u.y, tri, b);
+            const int a = footprints.sample(t.part, v / beta, u.y, tri, b, &aim.source_share);
+            aim.mirrors = a == MirrorFootprints::kAimMirrors;
+            if (a >= 0) aim.source = &footprints.source(a);
             pt = area.point_at(t.part, tri, b);
             on_footprint = true;
           } else {
@@ -84,7 +87,7 @@ void PathTracer::render_area_pass(const EpochContext& ctx, const OrthoCamera& ca
           const Hit h{t_expect, static_cast<unsigned>(t.part), pt.prim, pt.b1, pt.b2};
           path_trace::begin_sample();
           if (on_footprint) path_trace::technique('f');
-          L = li_from_hit(ctx, org, dir, h, ps, rays, aim_mirrors) * static_cast<float>(pt.weight);
+          L = li_from_hit(ctx, org, dir, h, ps, rays, on_footprint ? &aim : nullptr) * static_cast<float>(pt.weight);
           path_trace::end_sample(pt.weight * area.area_m2(t.part) / (static_cast<double>(out.n[static_cast<size_t>(t.part)]) * kStreams));
         }
         const Spectrum c = control ? cv.at(t.part, pt) * static_cast<float>(pt.weight) : Spectrum();

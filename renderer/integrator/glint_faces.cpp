@@ -44,51 +44,59 @@ std::vector<GlintFaceGroup> glint_face_groups(const std::vector<PartTriangles>& 
 
 void EpochGlintFaces::select(const std::vector<GlintFaceGroup>& groups, const PosedScene& posed,
                              const Eigen::Vector3d& sun_dir) {
-  struct Lit { double power; size_t group; Eigen::Vector3d n; };
+  struct Lit { double power; size_t group; };
   std::vector<Lit> lit;
-  for (size_t g = 0; g < groups.size(); ++g) {
-    const Eigen::Vector3d n = posed.rotation(groups[g].part) * groups[g].normal_part;
-    const double c = n.dot(sun_dir);
-    if (c > 0.0) lit.push_back({groups[g].area_m2 * groups[g].specular_albedo, g, n});
-  }
+  for (size_t g = 0; g < groups.size(); ++g)
+    if ((posed.rotation(groups[g].part) * groups[g].normal_part).dot(sun_dir) > 0.0)
+      lit.push_back({groups[g].area_m2 * groups[g].specular_albedo, g});
   std::stable_sort(lit.begin(), lit.end(), [](const Lit& a, const Lit& b) { return a.power > b.power; });
   n_ = 0;
   for (size_t i = 0; i < lit.size() && n_ < kMax; ++i) {
     if (!(lit[i].power > 0.0)) break;
-    const GlintFaceGroup& gr = groups[lit[i].group];
-    const Eigen::Isometry3d& tf = posed.body_from_part(gr.part);
-    group_[static_cast<size_t>(n_)] = lit[i].group;
-    Face& f = faces_[static_cast<size_t>(n_++)];
-    f.n = lit[i].n;
-    f.p0.clear(), f.e1.clear(), f.e2.clear(), f.cdf.clear(), f.bary1.clear(), f.bary2.clear();
-    double acc = 0.0;
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    for (size_t t = 0; t < gr.p0.size(); ++t) {
-      f.p0.push_back(tf * gr.p0[t]);
-      f.e1.push_back(tf.linear() * gr.e1[t]);
-      f.e2.push_back(tf.linear() * gr.e2[t]);
-      const Eigen::Vector3d& e1 = f.e1.back();
-      const Eigen::Vector3d& e2 = f.e2.back();
-      const double d00 = e1.dot(e1), d01 = e1.dot(e2), d11 = e2.dot(e2), den = d00 * d11 - d01 * d01;
-      f.bary1.push_back((d11 * e1 - d01 * e2) / den);
-      f.bary2.push_back((d00 * e2 - d01 * e1) / den);
-      const double a = 0.5 * e1.cross(e2).norm();
-      acc += a;
-      centre += a * (f.p0.back() + (f.e1.back() + f.e2.back()) / 3.0);
-      f.cdf.push_back(acc);
-    }
-    f.area_m2 = acc;
-    f.centre = acc > 0.0 ? Eigen::Vector3d(centre / acc) : f.p0[0];
-    double reach = 0.0;
-    for (size_t t = 0; t < f.p0.size(); ++t)
-      for (const Eigen::Vector3d& v : {f.p0[t], Eigen::Vector3d(f.p0[t] + f.e1[t]), Eigen::Vector3d(f.p0[t] + f.e2[t])})
-        reach = std::max(reach, (v - f.centre).norm());
-    f.reach2 = std::pow(reach * (1.0 + 1e-9) + 1e-9, 2);
-    const double c = sun_dir.dot(f.n);
-    f.mirror_dir = 2.0 * c * f.n - sun_dir;
-    f.lit = gr.specular_albedo * c;
-    f.sigma = gr.lobe_sigma_rad;
+    add_face(groups[lit[i].group], lit[i].group, posed, sun_dir);
   }
+}
+
+void EpochGlintFaces::select_one(const std::vector<GlintFaceGroup>& groups, size_t group, const PosedScene& posed,
+                                 const Eigen::Vector3d& sun_dir) {
+  n_ = 0;
+  add_face(groups[group], group, posed, sun_dir);
+}
+
+void EpochGlintFaces::add_face(const GlintFaceGroup& gr, size_t group, const PosedScene& posed,
+                               const Eigen::Vector3d& sun_dir) {
+  const Eigen::Isometry3d& tf = posed.body_from_part(gr.part);
+  group_[static_cast<size_t>(n_)] = group;
+  Face& f = faces_[static_cast<size_t>(n_++)];
+  f.n = posed.rotation(gr.part) * gr.normal_part;
+  f.p0.clear(), f.e1.clear(), f.e2.clear(), f.cdf.clear(), f.bary1.clear(), f.bary2.clear();
+  double acc = 0.0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (size_t t = 0; t < gr.p0.size(); ++t) {
+    f.p0.push_back(tf * gr.p0[t]);
+    f.e1.push_back(tf.linear() * gr.e1[t]);
+    f.e2.push_back(tf.linear() * gr.e2[t]);
+    const Eigen::Vector3d& e1 = f.e1.back();
+    const Eigen::Vector3d& e2 = f.e2.back();
+    const double d00 = e1.dot(e1), d01 = e1.dot(e2), d11 = e2.dot(e2), den = d00 * d11 - d01 * d01;
+    f.bary1.push_back((d11 * e1 - d01 * e2) / den);
+    f.bary2.push_back((d00 * e2 - d01 * e1) / den);
+    const double a = 0.5 * e1.cross(e2).norm();
+    acc += a;
+    centre += a * (f.p0.back() + (f.e1.back() + f.e2.back()) / 3.0);
+    f.cdf.push_back(acc);
+  }
+  f.area_m2 = acc;
+  f.centre = acc > 0.0 ? Eigen::Vector3d(centre / acc) : f.p0[0];
+  double reach = 0.0;
+  for (size_t t = 0; t < f.p0.size(); ++t)
+    for (const Eigen::Vector3d& v : {f.p0[t], Eigen::Vector3d(f.p0[t] + f.e1[t]), Eigen::Vector3d(f.p0[t] + f.e2[t])})
+      reach = std::max(reach, (v - f.centre).norm());
+  f.reach2 = std::pow(reach * (1.0 + 1e-9) + 1e-9, 2);
+  const double c = sun_dir.dot(f.n);
+  f.mirror_dir = 2.0 * c * f.n - sun_dir;
+  f.lit = gr.specular_albedo * c;
+  f.sigma = gr.lobe_sigma_rad;
 }
 
 bool EpochGlintFaces::sample(const Eigen::Vector3d& x, double u0, double u1, double u2, Eigen::Vector3d& wi) const {

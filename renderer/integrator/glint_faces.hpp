@@ -52,6 +52,9 @@ class EpochGlintFaces {
   /// Keep at most kMax lit groups (normal · sun > 0) by area × R_s.
   void select(const std::vector<GlintFaceGroup>& groups, const PosedScene& posed, const Eigen::Vector3d& sun_dir);
 
+  /// Group `group` alone, lit or not (the source of a mirror footprint, mirror_footprints.hpp).
+  void select_one(const std::vector<GlintFaceGroup>& groups, size_t group, const PosedScene& posed,
+                  const Eigen::Vector3d& sun_dir);
   int size() const { return n_; }
   /// The index (in select()'s `groups`) of selected face k < size().
   size_t group(int k) const { return group_[static_cast<size_t>(k)]; }
@@ -66,6 +69,7 @@ class EpochGlintFaces {
   double irradiance_guess(const Eigen::Vector3d& x, const Eigen::Vector3d& n) const;
 
  private:
+  void add_face(const GlintFaceGroup& g, size_t group, const PosedScene& posed, const Eigen::Vector3d& sun_dir);
   struct Face {
     Eigen::Vector3d n;                        // unit, body frame
     std::vector<Eigen::Vector3d> p0, e1, e2;  // body frame

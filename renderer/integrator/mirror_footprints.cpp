@@ -13,20 +13,17 @@ namespace {
 using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 
-// The outline's part in front of t's plane (farther than tol along d), projected back along d
-// onto the plane, appended as (b1, b2) points.
-void project_along(const PlaneTriangle& t, const std::vector<Vec3>& outline, const Vec3& d, double tol,
-                   std::vector<Vec2>& out) {
-  const double dn = d.dot(t.n);
+// The outline's part in front of the plane (p0, n) (farther than tol along d), projected back
+// along d onto the plane, appended as body-frame points.
+void project_along(const Vec3& p0, const Vec3& n, const std::vector<Vec3>& outline, const Vec3& d, double tol,
+                   std::vector<Vec3>& out) {
+  const double dn = d.dot(n);
   if (!(dn > 1e-9)) return;
-  auto put = [&](const Vec3& x) {
-    const Vec3 on_plane = x - ((x - t.p0).dot(t.n) / dn) * d - t.p0;
-    out.emplace_back(on_plane.dot(t.f1), on_plane.dot(t.f2));
-  };
+  auto put = [&](const Vec3& x) { out.push_back(x - ((x - p0).dot(n) / dn) * d); };
   const size_t m = outline.size();
   for (size_t k = 0; k < m; ++k) {
     const Vec3 &p = outline[k], &q = outline[(k + 1) % m];
-    const double sp = (p - t.p0).dot(t.n) / dn - tol, sq = (q - t.p0).dot(t.n) / dn - tol;
+    const double sp = (p - p0).dot(n) / dn - tol, sq = (q - p0).dot(n) / dn - tol;
     if (sp > 0.0) put(p);
     if ((sp > 0.0) != (sq > 0.0)) put(p + (sp / (sp - sq)) * (q - p));
   }
@@ -57,22 +54,21 @@ void hull_indices(const std::vector<Vec2>& pts, std::vector<size_t>& h) {
   if (h.size() < 3) h.clear();
 }
 
-// The hull as a polygon; past the polygon capacity (less the 3 vertices clipping to a
-// triangle may add), the points' bounding box, a convex superset.
-ConvexPolygon hull_of(const std::vector<Vec2>& pts) {
+// The points as a polygon (they are a convex hull's vertices, in order); past the polygon
+// capacity (less the 3 vertices clipping to a triangle may add), their bounding box, a convex
+// superset.
+ConvexPolygon as_polygon(const std::vector<Vec2>& pts) {
   ConvexPolygon out;
-  std::vector<size_t> h;
-  hull_indices(pts, h);
-  if (h.empty()) return out;
-  if (h.size() > static_cast<size_t>(ConvexPolygon::kMaxVertices) - 4) {
+  if (pts.size() < 3) return out;
+  if (pts.size() > static_cast<size_t>(ConvexPolygon::kMaxVertices) - 4) {
     Vec2 lo = pts.front(), hi = pts.front();
     for (const Vec2& p : pts) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     out.v[0] = lo, out.v[1] = Vec2(hi.x(), lo.y()), out.v[2] = hi, out.v[3] = Vec2(lo.x(), hi.y());
     out.n = 4;
     return out;
   }
-  for (size_t i = 0; i < h.size(); ++i) out.v[i] = pts[h[i]];
-  out.n = static_cast<int>(h.size());
+  for (size_t i = 0; i < pts.size(); ++i) out.v[i] = pts[i];
+  out.n = static_cast<int>(pts.size());
   return out;
 }
 
@@ -101,26 +97,38 @@ std::vector<Vec3> planar_outline(const std::vector<Vec3>& pts, const Vec3& n) {
   return out;
 }
 
-ConvexPolygon beam_footprint(const PlaneTriangle& t, const std::vector<Vec3>& outline, const Vec3& w, double spread_rad,
-                             double tol_m) {
-  if (!(w.dot(t.n) > 0.0) || outline.size() < 3) return {};
+std::vector<Vec3> beam_hull_on_plane(const Vec3& p0, const Vec3& n, const std::vector<Vec3>& outline, const Vec3& w,
+                                     double spread_rad, double tol_m) {
+  if (!(w.dot(n) > 0.0) || outline.size() < 3) return {};
   const Vec3 a = std::abs(w.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
   const Vec3 u = w.cross(a).normalized(), v = w.cross(u);
   const double s = std::tan(spread_rad);
-  std::vector<Vec2> pts;
-  project_along(t, outline, w, tol_m, pts);
-  for (const Vec3& off : {u, Vec3(-u), v, Vec3(-v)}) project_along(t, outline, (w + s * off).normalized(), tol_m, pts);
+  std::vector<Vec3> pts;
+  project_along(p0, n, outline, w, tol_m, pts);
+  for (const Vec3& off : {u, Vec3(-u), v, Vec3(-v)}) project_along(p0, n, outline, (w + s * off).normalized(), tol_m, pts);
+  return planar_outline(pts, n);
+}
+
+ConvexPolygon clip_hull_to_triangle(const PlaneTriangle& t, const std::vector<Vec3>& hull) {
+  std::vector<Vec2> b;
+  for (const Vec3& x : hull) b.emplace_back((x - t.p0).dot(t.f1), (x - t.p0).dot(t.f2));
   ConvexPolygon whole;
   whole.v[0] = Vec2(0, 0), whole.v[1] = Vec2(1, 0), whole.v[2] = Vec2(0, 1);
   whole.n = 3;
-  return intersect_convex(hull_of(pts), whole);
+  const ConvexPolygon h = as_polygon(b);
+  return h.n < 3 ? ConvexPolygon() : intersect_convex(h, whole);
 }
 
-void MirrorFootprints::add(int part, unsigned tri, const ConvexPolygon& poly, double a_perp_m2, double guess_m2,
-                           bool aim_mirrors) {
+ConvexPolygon beam_footprint(const PlaneTriangle& t, const std::vector<Vec3>& outline, const Vec3& w, double spread_rad,
+                             double tol_m) {
+  return clip_hull_to_triangle(t, beam_hull_on_plane(t.p0, t.n, outline, w, spread_rad, tol_m));
+}
+
+void MirrorFootprints::add(int part, unsigned tri, const ConvexPolygon& poly, double a_perp_m2, double guess_m2, int aim,
+                           double aim_share) {
   const double area = poly.area();
   if (!(area > 1e-12) || !(a_perp_m2 > 0.0) || !(guess_m2 > 0.0)) return;
-  fp_[static_cast<size_t>(part)].push_back({tri, poly, area, a_perp_m2, 0.0, 0.0, aim_mirrors, guess_m2});
+  fp_[static_cast<size_t>(part)].push_back({tri, poly, area, a_perp_m2, 0.0, 0.0, aim, aim_share, guess_m2});
 }
 
 void MirrorFootprints::finish(const std::vector<double>& part_guess_m2) {
@@ -145,7 +153,7 @@ void MirrorFootprints::finish(const std::vector<double>& part_guess_m2) {
   }
 }
 
-bool MirrorFootprints::sample(int part, double u1, double u2, unsigned& tri, Eigen::Vector2d& b) const {
+int MirrorFootprints::sample(int part, double u1, double u2, unsigned& tri, Eigen::Vector2d& b, double* aim_share) const {
   const std::vector<Footprint>& v = fp_[static_cast<size_t>(part)];
   auto it = std::upper_bound(v.begin(), v.end(), u1, [](double x, const Footprint& f) { return x < f.cum; });
   if (it == v.end()) --it;
@@ -153,7 +161,8 @@ bool MirrorFootprints::sample(int part, double u1, double u2, unsigned& tri, Eig
   const double r = std::clamp((u1 - lo) / (it->cum - lo), 0.0, 1.0);
   tri = it->tri;
   b = point_in_convex(it->poly, r * it->area, u2);
-  return it->aim_mirrors;
+  if (aim_share) *aim_share = it->aim_share;
+  return it->aim;
 }
 
 double MirrorFootprints::pdf(int part, unsigned tri, const Eigen::Vector2d& b) const {

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "renderer/integrator/convex_polygon.hpp"
+#include "renderer/integrator/glint_faces.hpp"
 
 namespace glint::render {
 
@@ -42,6 +43,13 @@ struct PlaneTriangle {
 /// triangle. n = 0 if t faces away from w or nothing of the outline is in front of it.
 ConvexPolygon beam_footprint(const PlaneTriangle& t, const std::vector<Eigen::Vector3d>& outline, const Eigen::Vector3d& w,
                              double spread_rad, double tol_m);
+/// beam_footprint in two steps, so the triangles of one plane share the first: the unclipped
+/// hull on the plane through p0 of unit normal n (body frame, counter-clockwise about n;
+/// empty if none), then its part in triangle t of that plane.
+std::vector<Eigen::Vector3d> beam_hull_on_plane(const Eigen::Vector3d& p0, const Eigen::Vector3d& n,
+                                                const std::vector<Eigen::Vector3d>& outline, const Eigen::Vector3d& w,
+                                                double spread_rad, double tol_m);
+ConvexPolygon clip_hull_to_triangle(const PlaneTriangle& t, const std::vector<Eigen::Vector3d>& hull);
 
 /// The convex hull of points lying in one plane of unit normal n, counter-clockwise about n
 /// (collinear points dropped): a flat face group's outline.
@@ -50,17 +58,29 @@ std::vector<Eigen::Vector3d> planar_outline(const std::vector<Eigen::Vector3d>& 
 class MirrorFootprints {
  public:
   static constexpr double kMaxShare = 0.5;
-  static constexpr size_t kMaxPerPart = 16;
+  static constexpr size_t kMaxPerPart = 256;
 
   explicit MirrorFootprints(int parts = 0) : fp_(static_cast<size_t>(parts)), share_(static_cast<size_t>(parts), 0.0) {}
 
+  /// What the continuation of a point drawn on a footprint should aim at: nothing special,
+  /// the mirror images (the point shows a mirror's beam), or a source ≥ 0 (source(k): the face
+  /// the mirror shows there).
+  static constexpr int kAimNone = -2, kAimMirrors = -1;
+
   /// A footprint `poly` (in triangle `tri`'s coordinates, PartTriangles order, added in
   /// increasing `tri` per part) whose projected area is a_perp_m2, with guessed intensity
-  /// guess_m2 > 0 (its projected area × the radiance guessed on it).
-  /// `aim_mirrors`: a point drawn on it shows a mirror's beam, and its continuation should aim
-  /// at the mirror images (PathTracer::li_from_hit). At most kMaxPerPart footprints, the
-  /// largest guesses, are kept per part (any subset keeps the estimate unbiased).
-  void add(int part, unsigned tri, const ConvexPolygon& poly, double a_perp_m2, double guess_m2, bool aim_mirrors);
+  /// guess_m2 > 0 (its projected area × the radiance guessed on it), and what a point drawn on
+  /// it aims at (PathTracer::li_from_hit). At most kMaxPerPart footprints, the largest guesses,
+  /// are kept per part (any subset keeps the estimate unbiased).
+  /// `aim_share`: the continuation's share toward the source (for aim ≥ 0).
+  void add(int part, unsigned tri, const ConvexPolygon& poly, double a_perp_m2, double guess_m2, int aim,
+           double aim_share = 0.0);
+  /// A footprint source for add()'s `aim`: the face (alone) the continuation is sent toward.
+  int add_source(EpochGlintFaces&& face) {
+    sources_.push_back(std::move(face));
+    return static_cast<int>(sources_.size()) - 1;
+  }
+  const EpochGlintFaces& source(int k) const { return sources_[static_cast<size_t>(k)]; }
   /// After every add: each part's share β = ½ G / (G + G_part) of footprint draws, G its
   /// footprints' guessed intensity and G_part = part_guess_m2[part], the part's own
   /// (ProjectedArea::guessed_intensity).
@@ -68,8 +88,8 @@ class MirrorFootprints {
 
   double share(int part) const { return share_[static_cast<size_t>(part)]; }
   /// A footprint by guess (u1, rescaled), then a uniform point on it (u1's rest, u2).
-  /// Returns the footprint's aim_mirrors.
-  bool sample(int part, double u1, double u2, unsigned& tri, Eigen::Vector2d& b) const;
+  /// Returns the footprint's aim (and its aim_share, if asked).
+  int sample(int part, double u1, double u2, unsigned& tri, Eigen::Vector2d& b, double* aim_share = nullptr) const;
   /// Projected-area density [1/m²] of sample() at point b of triangle tri.
   double pdf(int part, unsigned tri, const Eigen::Vector2d& b) const;
 
@@ -81,11 +101,13 @@ class MirrorFootprints {
     double a_perp;  // [m²]
     double cum;     // inclusive prefix sum of the part's guesses, then normalised to 1
     double prob;    // its probability of being drawn
-    bool aim_mirrors;
+    int aim;
+    double aim_share;
     double guess;
   };
   std::vector<std::vector<Footprint>> fp_;  // [part], by triangle
   std::vector<double> share_;
+  std::vector<EpochGlintFaces> sources_;
 };
 
 }  // namespace glint::render

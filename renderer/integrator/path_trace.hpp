@@ -4,7 +4,9 @@
 //
 // Each sample's light is split by the path that carried it: the parts of its vertices (with
 // "w" for a statistically wrinkled vertex and the continuation's technique: "c" toward a mirror
-// image of the Sun, "g" toward a lit glossy face, nothing for BRDF sampling) and the event that
+// image of the Sun, "g" toward a lit glossy face, "s" toward the source face of the mirror
+// footprint the first vertex was drawn on, nothing for BRDF sampling; "f" before the first
+// part: that vertex was drawn on a mirror footprint) and the event that
 // found the Sun ("N" next-event estimation, "S" a continuation ray that met the Sun's disk, "L"
 // the last vertex's ray to it) with its depth: "4/3/c4/N2" is observer → part 4 → part 3 →
 // (aimed at a mirror image) part 4 → next-event estimation of the Sun from depth 2. Per class
@@ -39,7 +41,7 @@ void reset();
 // Hooks of the path tracer (inline no-ops unless enabled()).
 inline void begin_sample() { if (enabled()) detail::begin_sample(); }
 inline void vertex(unsigned part, bool wrinkled) { if (enabled()) detail::vertex(part, wrinkled); }
-inline void technique(char t) { if (enabled()) detail::technique(t); }  ///< 'c' mirror image, 'g' glossy face
+inline void technique(char t) { if (enabled()) detail::technique(t); }  ///< 'c' mirror image, 'g' glossy face, 's' footprint source, 'f' drawn on a footprint
 inline void light(char event, int depth, double value) { if (enabled()) detail::light(event, depth, value); }
 /// The sample's contributions to the intensity are its light × scale [m² per unit of L].
 inline void end_sample(double scale) { if (enabled()) detail::end_sample(scale); }

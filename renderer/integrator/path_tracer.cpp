@@ -114,6 +114,12 @@ void PathTracer::collect_glint_faces() {
     for (unsigned prim : triangles_[p].prim)
       material_of[p].push_back(static_cast<int>(scene_.parts()[p].triangles[prim].material));
   glint_groups_ = glint_face_groups(triangles_, material_of, glossy, specular, sigma);
+  // Sunlit diffuse faces are what a mirror shows as often (GOES's sail base showing the sunlit
+  // graphite boom): the mirror footprints' sources, beside the glossy ones.
+  std::vector<bool> diffuse;
+  std::vector<double> albedo;
+  for (const MaterialInstance& m : materials_) diffuse.push_back(m.diffuse && m.albedo > 0.0), albedo.push_back(m.albedo);
+  diffuse_groups_ = glint_face_groups(triangles_, material_of, diffuse, albedo, std::vector<double>(materials_.size(), 0.0));
 }
 
 bool PathTracer::interaction(const EpochContext& ctx, const Hit& h, const Vec3& org, const Vec3& dir,
@@ -218,7 +224,8 @@ Spectrum PathTracer::li(const EpochContext& ctx, Vec3 org, Vec3 dir, const Pixel
 }
 
 Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, const Hit& first,
-                                 const PixelSampler& ps, std::uint64_t& rays, bool footprint_first) const {
+                                 const PixelSampler& ps, std::uint64_t& rays,
+                                 const FirstVertexAim* first_aim) const {
   Hit h = first;
   Spectrum L, beta(1.0f);
   double prev_pdf = 0.0;
@@ -227,7 +234,7 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
     Interaction it;
     if (!interaction(ctx, h, org, dir, ps, kWrinklePair + static_cast<std::uint32_t>(depth), it)) break;
     // (before next-event estimation: its MIS weight must use the shares the continuation uses)
-    if (depth == 0 && footprint_first) it.shares = ctx.shares(it.mirrors, true);
+    if (depth == 0 && first_aim) it.shares = ctx.shares(it.mirrors, *first_aim);
     path_trace::vertex(h.part, it.wrinkles != nullptr);
     const BxDF& bxdf = *it.bxdf;
     const auto base = static_cast<std::uint32_t>(1 + 3 * depth);
@@ -257,8 +264,8 @@ Spectrum PathTracer::li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, co
       if (!it.wrinkles && !(wi_l->z() > 0.0)) break;
     } else if (um.x < sh.cones + sh.glints) {
       Vec3 d;
-      if (!ctx.glints.sample(it.p_off, um.y, ub.x, ub.y, d)) break;
-      path_trace::technique('g');
+      if (!ctx.glint_faces(sh).sample(it.p_off, um.y, ub.x, ub.y, d)) break;
+      path_trace::technique(sh.faces ? 's' : 'g');
       wi_l = it.frame.to_local(d);
       if (!it.wrinkles && !(wi_l->z() > 0.0)) break;
     } else {

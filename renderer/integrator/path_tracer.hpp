@@ -39,6 +39,7 @@ struct EpochContext;  // the posed scene and the epoch's lights
 struct Interaction;   // a shaded surface point of a path
 struct Hit;           // an Embree hit: distance, part, triangle, barycentrics
 struct AreaPass;      // one pass of projected-area sampling: allocation and sums
+struct FirstVertexAim;  // what a first vertex drawn on a mirror footprint aims at
 }  // namespace path_tracer_detail
 
 /// How the wrinkle field (macro_roughness.hpp) is rendered. `statistical` (the default): as
@@ -64,13 +65,14 @@ class PathTracer final : public RenderEngine {
   using Interaction = path_tracer_detail::Interaction;
   using Hit = path_tracer_detail::Hit;
   using AreaPass = path_tracer_detail::AreaPass;
+  using FirstVertexAim = path_tracer_detail::FirstVertexAim;
 
   /// Radiance toward the observer along a camera ray, per band, per unit solar irradiance.
   Spectrum li(const EpochContext& ctx, Vec3 org, Vec3 dir, const PixelSampler& ps, std::uint64_t& rays) const;
-  /// The same from the ray's first hit `h`; `footprint_first`: its point was drawn on a
-  /// mirror's footprint, and the continuation there aims at the mirrors more.
+  /// The same from the ray's first hit `h`; `first_aim`: what the footprint its point was
+  /// drawn on (if any) shows, which the continuation there aims at more.
   Spectrum li_from_hit(const EpochContext& ctx, Vec3 org, Vec3 dir, const Hit& first, const PixelSampler& ps,
-                       std::uint64_t& rays, bool footprint_first = false) const;
+                       std::uint64_t& rays, const FirstVertexAim* first_aim = nullptr) const;
   /// The shading point of hit `h` on the ray org + t dir; false for a back face (absorbs).
   /// ps.get2d(wrinkle_pair) places this point's statistical wrinkle normals (drawn only if needed).
   bool interaction(const EpochContext& ctx, const Hit& h, const Vec3& org, const Vec3& dir, const PixelSampler& ps,
@@ -152,6 +154,8 @@ class PathTracer final : public RenderEngine {
   };
   std::vector<MirrorPlane> mirror_planes_;
   std::vector<GlintFaceGroup> glint_groups_;  // flat glossy faces: secondary sources seen in mirrors
+  // flat diffuse faces (graphite): sunlit, seen in mirrors too (specular_albedo holds their albedo)
+  std::vector<GlintFaceGroup> diffuse_groups_;
   int n_bands_;
 };
 

@@ -113,8 +113,20 @@ constexpr double kGlintGuideShare = 0.25;
 // at the mirror images with this share instead (and at the glint faces with kGlintGuideShare / 2):
 // that is the light the point was drawn for.
 constexpr double kFootprintMirrorShare = 0.75;
+// At a first vertex drawn on the footprint of a face seen in a mirror, the continuation aims at
+// that face with up to this share (and at the mirror images with kMirrorGuideShare / 2): a
+// small bright source (a 0.003 m² corner of GOES's bus, glinting toward the sail base 15 m
+// away) is met by the mirror's lobe a few times in ten thousand (mirror_footprint_sources.cpp).
+constexpr double kFootprintSourceShare = 0.5;
 // Lobe exponent from which an unwrinkled Ashikhmin–Shirley surface counts as a near-mirror.
 constexpr double kMirrorLobe = 500.0;
+
+/// What a first vertex drawn on a mirror footprint aims at (MirrorFootprints::kAim…).
+struct FirstVertexAim {
+  bool mirrors = false;                     // the point shows a mirror's beam
+  const EpochGlintFaces* source = nullptr;  // the face a mirror shows there
+  double source_share = 0.0;                // the continuation's share toward it
+};
 
 struct EpochContext {
   RTCScene scene;
@@ -131,23 +143,30 @@ struct EpochContext {
   // The lit glossy faces, sampled by area (secondary sources: their glints).
   EpochGlintFaces glints;
 
-  struct Shares { double cones, glints; };
+  /// The continuation's guided shares, and the faces its glint share aims at (null: `glints`).
+  struct Shares {
+    double cones, glints;
+    const EpochGlintFaces* faces = nullptr;
+  };
   /// The guided shares of the continuation from a point that can aim at the mirror images vm
-  /// (the rest is BRDF sampling); `footprint`: the point was drawn on a mirror's footprint.
-  /// Any shares keep the estimate unbiased, as long as a vertex's continuation and its MIS
-  /// weights use the same ones (Interaction::shares).
-  Shares shares(const VertexMirrors& vm, bool footprint = false) const {
-    if (footprint && vm.size() > 0) return {kFootprintMirrorShare, glints.size() > 0 ? 0.5 * kGlintGuideShare : 0.0};
+  /// (the rest is BRDF sampling), `aim` what its footprint (if any) was drawn for. Any shares
+  /// keep the estimate unbiased, as long as a vertex's continuation and its MIS weights use the
+  /// same ones (Interaction::shares).
+  Shares shares(const VertexMirrors& vm, const FirstVertexAim& aim = FirstVertexAim()) const {
+    if (aim.source && aim.source->size() > 0 && aim.source_share > 0.0)
+      return {vm.size() > 0 ? 0.5 * kMirrorGuideShare : 0.0, aim.source_share, aim.source};
+    if (aim.mirrors && vm.size() > 0) return {kFootprintMirrorShare, glints.size() > 0 ? 0.5 * kGlintGuideShare : 0.0};
     return {vm.size() > 0 ? kMirrorGuideShare : 0.0, glints.size() > 0 ? kGlintGuideShare : 0.0};
   }
+  const EpochGlintFaces& glint_faces(const Shares& sh) const { return sh.faces ? *sh.faces : glints; }
   // Solid-angle pdf of the continuation direction wi from x: the defensive mixture of BRDF
   // sampling (pdf_brdf), directions toward the mirror images (mirror_guides.hpp) and points on
-  // the lit glossy faces. Unbiased for any lists (the BRDF part covers every direction); the
-  // MIS weights against the Sun use this same pdf.
+  // the lit glossy faces (or a footprint's source). Unbiased for any lists (the BRDF part
+  // covers every direction); the MIS weights against the Sun use this same pdf.
   double continuation_pdf(double pdf_brdf, const Vec3& wi, const Vec3& x, const VertexMirrors& vm, const Shares& sh) const {
     double pdf = (1.0 - sh.cones - sh.glints) * pdf_brdf;
     if (sh.cones > 0.0) pdf += sh.cones * vm.pdf(wi);
-    if (sh.glints > 0.0) pdf += sh.glints * glints.pdf(x, wi);
+    if (sh.glints > 0.0) pdf += sh.glints * glint_faces(sh).pdf(x, wi);
     return pdf;
   }
 };

@@ -69,6 +69,31 @@ TEST_CASE("beam footprint: a mirror's beam falls on a floor as its outline proje
   CHECK(e.area() == Approx(0.5 / 400).epsilon(1e-9));
 }
 
+TEST_CASE("beam footprint: one hull per plane, clipped to each of its triangles", "[footprint]") {
+  // The 20 m square floor as two triangles; a 1 m square mirror 2 m up, its beam at 30°
+  // landing across their shared diagonal. The plane's hull clipped to each triangle gives that
+  // triangle's footprint (as beam_footprint does it alone), and the two add up to the 1 m² of
+  // the projection.
+  const PlaneTriangle lower = PlaneTriangle::from({-10, -10, 0}, {20, 0, 0}, {20, 20, 0});
+  const PlaneTriangle upper = PlaneTriangle::from({-10, -10, 0}, {20, 20, 0}, {0, 20, 0});
+  const double th = 30.0 * M_PI / 180;
+  const Vector3d w(std::sin(th), 0, std::cos(th));
+  std::vector<Vector3d> mirror = square(0.5, 2.0);
+  for (Vector3d& x : mirror) x += Vector3d(2 * std::tan(th), 0, 0);  // (its footprint centred on the diagonal)
+  const std::vector<Vector3d> hull = beam_hull_on_plane(lower.p0, lower.n, mirror, w, 0.0, 1e-6);
+  REQUIRE(hull.size() == 4);
+  double total = 0.0;
+  for (const PlaneTriangle& t : {lower, upper}) {
+    const ConvexPolygon f = clip_hull_to_triangle(t, hull), g = beam_footprint(t, mirror, w, 0.0, 1e-6);
+    REQUIRE(f.n >= 3);
+    CHECK(f.area() == Approx(g.area()).epsilon(1e-12));
+    total += f.area() * 2.0 * 0.5 * t.e1.cross(t.e2).norm();  // (b-coordinates: the triangle has area ½)
+  }
+  CHECK(total == Approx(1.0).epsilon(1e-9));
+  // A beam the plane faces away from: no hull.
+  CHECK(beam_hull_on_plane(lower.p0, lower.n, mirror, Vector3d(std::sin(th), 0, -std::cos(th)), 0.0, 1e-6).empty());
+}
+
 TEST_CASE("planar outline: the hull of a face group's vertices, counter-clockwise about its normal", "[footprint]") {
   // Two triangles of a square plus an interior and an edge point: the hull is the 4 corners.
   const Vector3d n = Vector3d(1, 1, 0).normalized(), u = Vector3d(0, 0, 1), v = n.cross(u);
@@ -95,9 +120,9 @@ TEST_CASE("mirror footprints: pdf() is the projected-area density of sample()", 
   const ConvexPolygon b = poly({{0.3, 0.2}, {0.7, 0.2}, {0.3, 0.6}});
   const ConvexPolygon c = poly({{0.0, 0.0}, {0.2, 0.0}, {0.0, 0.2}});
   MirrorFootprints fp(1);
-  fp.add(0, 0, a, 2 * a.area() * facing[0], 1.0, true);
-  fp.add(0, 0, b, 2 * b.area() * facing[0], 2.0, false);
-  fp.add(0, 1, c, 2 * c.area() * facing[1], 3.0, true);
+  fp.add(0, 0, a, 2 * a.area() * facing[0], 1.0, MirrorFootprints::kAimMirrors);
+  fp.add(0, 0, b, 2 * b.area() * facing[0], 2.0, MirrorFootprints::kAimNone);
+  fp.add(0, 1, c, 2 * c.area() * facing[1], 3.0, 0);  // (a source index: sample() hands it back)
   fp.finish({2.0});
   CHECK(fp.share(0) == Approx(0.5 * 6.0 / 8.0));
   std::mt19937_64 rng(7);
@@ -115,17 +140,19 @@ TEST_CASE("mirror footprints: pdf() is the projected-area density of sample()", 
       if (tri == 0 && b1 < 0.35) region += p;
     }
   CHECK(integral == Approx(1.0).margin(0.01));
-  int in_region = 0;
+  int in_region = 0, wrong_aim = 0;
   for (int i = 0; i < n; ++i) {
     unsigned tri;
     Vector2d x;
-    fp.sample(0, u(rng), u(rng), tri, x);
+    const int aim = fp.sample(0, u(rng), u(rng), tri, x);
     REQUIRE(fp.pdf(0, tri, x) > 0.0);  // every draw lands where the density says it can
+    wrong_aim += tri == 1 ? aim != 0 : aim == 0;  // each draw says which footprint it came from
     in_region += tri == 0 && x.x() < 0.35;
   }
   const double share = static_cast<double>(in_region) / n;
   INFO("share of draws " << share << ", integral of pdf " << region);
   CHECK(share == Approx(region).margin(4 * std::sqrt(region * (1 - region) / n) + 0.005));
+  CHECK(wrong_aim == 0);
   // A point on no footprint has density 0; an empty set of footprints draws nothing.
   CHECK(fp.pdf(0, 1, {0.5, 0.4}) == 0.0);
   MirrorFootprints none(1);

@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <string>
 #include <cstdio>
 #include <cstdlib>
 
@@ -382,21 +383,26 @@ TEST_CASE("the mirror's footprint on the floor: drawn on purpose, on the closed 
   CHECK(scatter <= 0.035 * m.ref);
 }
 
-// Sun → a lit glossy face → a mirror → observer, the other kind of footprint: the mirror M
-// (6 m square, z = 0, normal +z, lobe 10⁴) is unlit (the Sun 10° below its horizon); a glossy
-// face G (0.5 m square, A–S R_s 0.8, lobe 50) hangs 1 m above it, facing down 30° from the
-// vertical toward the Sun, which lights it from beside M. The observer, 40° from the vertical,
-// sees G's back (black, hiding a patch of M away from G's image) and, in M, G's front along
-// w = o mirrored about +z. G's radiance toward M is the same from all of it (distant Sun and
-// observer), so with two interactions
+// Sun → a lit face → a mirror → observer, the other kind of footprint: the mirror M (6 m
+// square, z = 0, normal +z, lobe 10⁴) is unlit (the Sun 10° below its horizon); a face G
+// (0.5 m square: glossy, A–S R_s 0.8, lobe 50; or Lambertian, ρ 0.8) hangs 1 m above it,
+// facing down 30° from the vertical toward the Sun, which lights it from beside M. The
+// observer, 40° from the vertical, sees G's back (black, hiding a patch of M away from G's
+// image) and, in M, G's front along w = o mirrored about +z. G's radiance toward M is the same
+// from all of it (distant Sun and observer), so with two interactions
 //   I = R_M(40°) · f_G(−w, s) (n_G · s) · A_G |n_G · w|,
 // A_G |n_G · w| being G's image's projected area. The cover glass showing GOES's bus glint is
-// this path; the points drawn on G's footprint in M must keep it unbiased and cut the noise.
-TEST_CASE("a glossy face seen in a mirror: its footprint keeps the closed form", "[render][mirror]") {
+// the glossy case, the sail base showing the sunlit graphite boom the Lambertian one; the
+// points drawn on G's footprint in M must keep it unbiased and cut the noise.
+namespace {
+struct FaceOverMirror {
+  double got, sigma, ref;
+};
+FaceOverMirror face_over_mirror(const char* face_material) {
   auto lib = test_library();
   Model scene;
-  scene.name = "glossy_over_mirror";
-  scene.materials = {"mirror", "glossy"};
+  scene.name = "face_over_mirror";
+  scene.materials = {"mirror", face_material};
   Part mirror, face;
   mirror.name = "mirror";
   mirror.closed = false;
@@ -415,20 +421,34 @@ TEST_CASE("a glossy face seen in a mirror: its footprint keeps the closed form",
   REQUIRE(n.dot(obs) < 0.0);
   const AshikhminShirley m_brdf(Spectrum(0.0f), Spectrum(1.0f), 1e4, 1e4), g_brdf(Spectrum(0.0f), Spectrum(0.8f), 50, 50);
   const ShadingFrame fr = ShadingFrame::from_normal(n);
-  const double f_g = g_brdf.f(fr.to_local(-w), fr.to_local(sun))[0];
-  const double ref = mirror_albedo(m_brdf, 40 * deg, 1e4) * f_g * n.dot(sun) * 0.25 * std::abs(n.dot(w));
+  const double f_g = std::string(face_material) == "glossy" ? g_brdf.f(fr.to_local(-w), fr.to_local(sun))[0] : 0.8 / M_PI;
+  FaceOverMirror out{0.0, 0.0, mirror_albedo(m_brdf, 40 * deg, 1e4) * f_g * n.dot(sun) * 0.25 * std::abs(n.dot(w))};
   constexpr int kSeeds = 8;
-  double sum = 0.0, var = 0.0;
+  double var = 0.0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     auto st = settings(32, 128, 2);
     st.seed = static_cast<std::uint64_t>(seed);
     const RenderResult r = make_path_tracer(scene, lib, st)->render(pose_model(scene), {sun, obs, std::nullopt}, 0, nullptr);
-    sum += r.bands[0].intensity_m2, var += std::pow(r.bands[0].sigma_m2, 2);
+    out.got += r.bands[0].intensity_m2 / kSeeds, var += std::pow(r.bands[0].sigma_m2, 2);
   }
-  const double got = sum / kSeeds, sigma = std::sqrt(var) / kSeeds;
-  INFO("I=" << got << " ref=" << ref << " sigma=" << sigma << " rel err=" << (got - ref) / ref);
+  out.sigma = std::sqrt(var) / kSeeds;
+  INFO("I=" << out.got << " ref=" << out.ref << " sigma=" << out.sigma << " rel err=" << (out.got - out.ref) / out.ref);
+  return out;
+}
+}  // namespace
+
+TEST_CASE("a glossy face seen in a mirror: its footprint keeps the closed form", "[render][mirror]") {
+  const FaceOverMirror r = face_over_mirror("glossy");
+  INFO("I=" << r.got << " ref=" << r.ref << " sigma=" << r.sigma << " rel err=" << (r.got - r.ref) / r.ref);
   // (+0.3%: the mirror lobe, 1.1° wide, averages f_G over its directions, which the closed
   // form leaves out; measured −0.26% ± 0.07% here, and −0.50% ± 0.66% without the footprint)
-  CHECK(std::abs(got - ref) <= 4 * sigma + 0.003 * ref);
-  CHECK(sigma <= 0.002 * ref);  // 0.07% with the footprint, 0.66% without it
+  CHECK(std::abs(r.got - r.ref) <= 4 * r.sigma + 0.003 * r.ref);
+  CHECK(r.sigma <= 0.002 * r.ref);  // 0.07% with the footprint, 0.66% without it
+}
+
+TEST_CASE("a sunlit diffuse face seen in a mirror: its footprint keeps the closed form", "[render][mirror]") {
+  const FaceOverMirror r = face_over_mirror("lambert80");
+  INFO("I=" << r.got << " ref=" << r.ref << " sigma=" << r.sigma << " rel err=" << (r.got - r.ref) / r.ref);
+  CHECK(std::abs(r.got - r.ref) <= 4 * r.sigma + 0.001 * r.ref);
+  CHECK(r.sigma <= 0.002 * r.ref);  // 0.056% with the footprint, 0.40% without it (−0.04% and +0.08% off)
 }
