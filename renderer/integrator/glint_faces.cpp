@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 namespace glint::render {
 
@@ -12,20 +14,42 @@ std::vector<GlintFaceGroup> glint_face_groups(const std::vector<PartTriangles>& 
                                               const std::vector<bool>& glossy, const std::vector<double>& specular,
                                               const std::vector<double>& sigma) {
   std::vector<GlintFaceGroup> groups;
+  // A triangle joins the first group (in creation order) of its part whose plane it lies in.
+  // The candidates come from buckets of the groups' normals on a 0.01 grid: a normal within
+  // the tolerance (|Δn| < 0.0045) lies in the same or a neighbouring bucket, so the result is
+  // the linear search's, without its cost on a curved mesh of one plane per triangle (a
+  // 20,480-triangle sphere: 2 × 10⁸ comparisons).
+  std::unordered_map<std::uint64_t, std::vector<size_t>> buckets;
+  auto cell = [](double x) { return static_cast<std::int64_t>(std::floor(x * 100.0)); };
+  auto key = [](size_t part, std::int64_t a, std::int64_t b, std::int64_t c) {
+    return (static_cast<std::uint64_t>(part) << 48) ^ (static_cast<std::uint64_t>(a + 200) << 32) ^
+           (static_cast<std::uint64_t>(b + 200) << 16) ^ static_cast<std::uint64_t>(c + 200);
+  };
   for (size_t p = 0; p < triangles.size(); ++p) {
     const PartTriangles& pt = triangles[p];
     for (size_t i = 0; i < pt.prim.size(); ++i) {
       const int m = material_of[p][i];
       if (!glossy[static_cast<size_t>(m)]) continue;
       const Eigen::Vector3d n = pt.normal[i].cast<double>().normalized();
-      auto g = std::find_if(groups.begin(), groups.end(), [&](const GlintFaceGroup& x) {
-        return x.part == static_cast<int>(p) && x.normal_part.dot(n) > 0.99999 &&
-               std::abs(x.normal_part.dot(pt.p0[i].cast<double>() - x.p0[0])) < 1e-4;  // the same plane
-      });
-      if (g == groups.end()) {
+      const std::int64_t cx = cell(n.x()), cy = cell(n.y()), cz = cell(n.z());
+      size_t found = groups.size();
+      for (std::int64_t dx = -1; dx <= 1; ++dx)
+        for (std::int64_t dy = -1; dy <= 1; ++dy)
+          for (std::int64_t dz = -1; dz <= 1; ++dz) {
+            const auto b = buckets.find(key(p, cx + dx, cy + dy, cz + dz));
+            if (b == buckets.end()) continue;
+            for (size_t k : b->second) {
+              const GlintFaceGroup& x = groups[k];
+              if (k < found && x.normal_part.dot(n) > 0.99999 &&
+                  std::abs(x.normal_part.dot(pt.p0[i].cast<double>() - x.p0[0])) < 1e-4)  // the same plane
+                found = k;
+            }
+          }
+      if (found == groups.size()) {
         groups.push_back({static_cast<int>(p), n, {}, {}, {}, 0.0, 0.0, 0.0, m, {}});
-        g = groups.end() - 1;
+        buckets[key(p, cx, cy, cz)].push_back(found);
       }
+      GlintFaceGroup* g = &groups[found];
       g->lobe_sigma_rad = std::max(g->lobe_sigma_rad, sigma[static_cast<size_t>(m)]);
       g->p0.push_back(pt.p0[i].cast<double>());
       g->e1.push_back(pt.e1[i].cast<double>());

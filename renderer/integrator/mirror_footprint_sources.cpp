@@ -96,7 +96,11 @@ void PathTracer::set_mirror_footprints(const EpochContext& ctx, const Vec3& obs_
       auto same = [&](const Plane& q) {
         return q.material == material && q.n.dot(t.n) > 1.0 - 1e-9 && std::abs(q.n.dot(t.p0 - q.p0)) < 1e-6;
       };
-      auto pl = std::find_if(planes.begin(), planes.end(), same);
+      // (among the last 64 planes found: triangles are in Morton order, so a plane's are near
+      // each other, and a curved mesh of one plane per triangle costs no more than 64 tests
+      // each; a plane found twice is only shared less)
+      auto pl = std::find_if(planes.end() - std::min<std::ptrdiff_t>(64, static_cast<std::ptrdiff_t>(planes.size())),
+                             planes.end(), same);
       if (pl == planes.end()) {
         planes.push_back({t.n, t.p0, material, std::vector<std::optional<std::pair<std::vector<Vec3>, double>>>(n_sources)});
         pl = planes.end() - 1;

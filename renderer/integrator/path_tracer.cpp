@@ -115,7 +115,9 @@ void PathTracer::collect_glint_faces() {
       material_of[p].push_back(static_cast<int>(scene_.parts()[p].triangles[prim].material));
   glint_groups_ = glint_face_groups(triangles_, material_of, glossy, specular, sigma);
   // Sunlit diffuse faces are what a mirror shows as often (GOES's sail base showing the sunlit
-  // graphite boom): the mirror footprints' sources, beside the glossy ones.
+  // graphite boom): the mirror footprints' sources, beside the glossy ones (none without a
+  // mirror to show them).
+  if (mirror_planes_.empty()) return;
   std::vector<bool> diffuse;
   std::vector<double> albedo;
   for (const MaterialInstance& m : materials_) diffuse.push_back(m.diffuse && m.albedo > 0.0), albedo.push_back(m.albedo);
