@@ -77,20 +77,17 @@ void EpochGlintFaces::select(const std::vector<GlintFaceGroup>& groups, const Po
   n_ = 0;
   for (size_t i = 0; i < lit.size() && n_ < kMax; ++i) {
     if (!(lit[i].power > 0.0)) break;
-    add_face(groups[lit[i].group], lit[i].group, posed, sun_dir);
+    add_face(groups[lit[i].group], posed, sun_dir);
   }
 }
 
-void EpochGlintFaces::select_one(const std::vector<GlintFaceGroup>& groups, size_t group, const PosedScene& posed,
-                                 const Eigen::Vector3d& sun_dir) {
+void EpochGlintFaces::select_one(const GlintFaceGroup& g, const PosedScene& posed, const Eigen::Vector3d& sun_dir) {
   n_ = 0;
-  add_face(groups[group], group, posed, sun_dir);
+  add_face(g, posed, sun_dir);
 }
 
-void EpochGlintFaces::add_face(const GlintFaceGroup& gr, size_t group, const PosedScene& posed,
-                               const Eigen::Vector3d& sun_dir) {
+void EpochGlintFaces::add_face(const GlintFaceGroup& gr, const PosedScene& posed, const Eigen::Vector3d& sun_dir) {
   const Eigen::Isometry3d& tf = posed.body_from_part(gr.part);
-  group_[static_cast<size_t>(n_)] = group;
   Face& f = faces_[static_cast<size_t>(n_++)];
   f.n = posed.rotation(gr.part) * gr.normal_part;
   f.p0.clear(), f.e1.clear(), f.e2.clear(), f.cdf.clear(), f.bary1.clear(), f.bary2.clear();

@@ -52,12 +52,9 @@ class EpochGlintFaces {
   /// Keep at most kMax lit groups (normal · sun > 0) by area × R_s.
   void select(const std::vector<GlintFaceGroup>& groups, const PosedScene& posed, const Eigen::Vector3d& sun_dir);
 
-  /// Group `group` alone, lit or not (the source of a mirror footprint, mirror_footprints.hpp).
-  void select_one(const std::vector<GlintFaceGroup>& groups, size_t group, const PosedScene& posed,
-                  const Eigen::Vector3d& sun_dir);
+  /// Group g alone, lit or not (the source of a mirror footprint, mirror_footprints.hpp).
+  void select_one(const GlintFaceGroup& g, const PosedScene& posed, const Eigen::Vector3d& sun_dir);
   int size() const { return n_; }
-  /// The index (in select()'s `groups`) of selected face k < size().
-  size_t group(int k) const { return group_[static_cast<size_t>(k)]; }
   /// A unit direction from x toward a point on face (u0 · size()), uniform by area; u0's
   /// remainder picks the triangle, (u1, u2) the point. False if the point is x's own plane.
   bool sample(const Eigen::Vector3d& x, double u0, double u1, double u2, Eigen::Vector3d& wi) const;
@@ -69,7 +66,7 @@ class EpochGlintFaces {
   double irradiance_guess(const Eigen::Vector3d& x, const Eigen::Vector3d& n) const;
 
  private:
-  void add_face(const GlintFaceGroup& g, size_t group, const PosedScene& posed, const Eigen::Vector3d& sun_dir);
+  void add_face(const GlintFaceGroup& g, const PosedScene& posed, const Eigen::Vector3d& sun_dir);
   struct Face {
     Eigen::Vector3d n;                        // unit, body frame
     std::vector<Eigen::Vector3d> p0, e1, e2;  // body frame
@@ -84,7 +81,6 @@ class EpochGlintFaces {
     double sigma = 0.0;                       // the glint direction's spread per axis [rad]
   };
   std::array<Face, kMax> faces_;
-  std::array<size_t, kMax> group_{};
   int n_ = 0;
 };
 

@@ -50,10 +50,7 @@ void PathTracer::set_mirror_footprints(const EpochContext& ctx, const Vec3& obs_
   // A face's footprints send the continuation toward it: its group alone, made once it has one.
   struct Face {
     Source src;
-    Vec3 n_part;
-    const MaterialInstance* mat;
-    const std::vector<GlintFaceGroup>* groups;
-    size_t group;
+    const GlintFaceGroup* group;
     int aim = MirrorFootprints::kAimNone;
   };
   // every lit glossy face group (not only the continuation's ≤ 4 glint faces: on curve 228's
@@ -65,8 +62,7 @@ void PathTracer::set_mirror_footprints(const EpochContext& ctx, const Vec3& obs_
     for (const GlintFaceGroup& g : *groups) {
       if (!((posed.rotation(g.part) * g.normal_part).dot(ctx.sun.frame.z) > 0.0)) continue;
       if (g.material < 0 || g.outline.size() < 3) continue;
-      faces.push_back({source(g.part, g.outline, posed.rotation(g.part) * g.normal_part), g.normal_part,
-                       &materials_[static_cast<size_t>(g.material)], groups, static_cast<size_t>(&g - groups->data())});
+      faces.push_back({source(g.part, g.outline, posed.rotation(g.part) * g.normal_part), &g});
     }
   if (beams.empty() && faces.empty()) return;
   const double tol = ctx.eps;
@@ -146,7 +142,7 @@ void PathTracer::set_mirror_footprints(const EpochContext& ctx, const Vec3& obs_
         const double lobe_sr = 8.0 * kPi / mat.lobe_exponent;
         auto aim_share = [&](const Face& f) {
           const double face_sr =
-              (*f.groups)[f.group].area_m2 * std::abs(f.src.n.dot(w)) / (f.src.centre - t_centre).squaredNorm();
+              f.group->area_m2 * std::abs(f.src.n.dot(w)) / (f.src.centre - t_centre).squaredNorm();
           const double share = kFootprintSourceShare * lobe_sr / (lobe_sr + face_sr);
           return share >= 0.05 ? share : 0.0;  // (below that, the usual guided shares)
         };
@@ -155,12 +151,13 @@ void PathTracer::set_mirror_footprints(const EpochContext& ctx, const Vec3& obs_
           add(k, f.src, w, 6.0 / std::sqrt(mat.lobe_exponent),
               [&] {
                 return mat.specular_albedo *
-                       facet_brdf_cos(*f.mat, posed.rotation(f.src.part), f.n_part, -w, ctx.sun.frame.z, nullptr);
+                       facet_brdf_cos(materials_[static_cast<size_t>(f.group->material)], posed.rotation(f.src.part),
+                                      f.group->normal_part, -w, ctx.sun.frame.z, nullptr);
               },
               [&] {
                 if (f.aim == MirrorFootprints::kAimNone) {
                   EpochGlintFaces one;
-                  one.select_one(*f.groups, f.group, posed, ctx.sun.frame.z);
+                  one.select_one(*f.group, posed, ctx.sun.frame.z);
                   f.aim = out.add_source(std::move(one));
                 }
                 return std::make_pair(f.aim, aim_share(f));
